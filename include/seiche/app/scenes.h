@@ -1,0 +1,9 @@
+// Factories of the scenes the executable offers; each lives in source/app/scenes/.
+#pragma once
+
+#include <seiche/app/scene.h>
+
+namespace seiche::app
+{
+  std::unique_ptr<Scene> create_load_cell_static_scene();
+} // namespace seiche::app

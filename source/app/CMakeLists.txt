@@ -1,0 +1,13 @@
+# The executable: the driver, the scene registry and one file per scene.
+add_library(seiche_app STATIC
+  parameter_file.cc
+  scene_registry.cc
+  scenes/load_cell_static_scene.cc)
+target_include_directories(seiche_app PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(seiche_app PUBLIC seiche_fe seiche_io)
+seiche_deal_ii_target(seiche_app)
+
+add_executable(seiche main.cc)
+target_link_libraries(seiche PRIVATE seiche_app)
+seiche_deal_ii_target(seiche)
+set_target_properties(seiche PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,129 @@
+// seiche: run a scene described by a .prm file (DESIGN.md). See `seiche --help`.
+#include <seiche/app/parameter_file.h>
+#include <seiche/app/scene.h>
+#include <seiche/io/atomic_file.h>
+#include <seiche/io/output_directory.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace
+{
+  void print_help(std::ostream &out)
+  {
+    out << "Seiche: structural safety of sloshing-test rigs.\n\n"
+           "Usage:\n"
+           "  seiche FILE.prm [--output DIR] [--overwrite]   run the scene FILE.prm describes\n"
+           "  seiche --print-parameters SCENE                 print a documented default .prm\n"
+           "  seiche --help                                   this text\n\n"
+           "Options:\n"
+           "  --output DIR   write results to DIR instead of the .prm's `Output directory`\n"
+           "  --overwrite    allow writing into a folder that holds an earlier run's results\n\n"
+           "Scenes:\n";
+    for (const auto &info : seiche::app::registered_scenes())
+      out << "  '" << info.name << "': " << info.description << "\n";
+  }
+
+  int run_scene(const std::filesystem::path &prm_file, const std::string &output_override,
+                bool overwrite)
+  {
+    using namespace seiche::app;
+    const auto wall_start = std::chrono::steady_clock::now();
+
+    const std::string   scene_name = read_scene_name(prm_file);
+    const SceneInfo    &info       = find_scene(scene_name);
+    auto                scene      = info.create();
+    dealii::ParameterHandler prm;
+    parse_parameter_file(prm_file, info, *scene, prm);
+
+    RunContext context;
+    context.prm_file      = std::filesystem::absolute(prm_file);
+    context.prm_directory = context.prm_file.parent_path();
+    context.output_directory =
+      output_override.empty() ? context.resolve(prm.get("Output directory"))
+                              : std::filesystem::absolute(output_override);
+    context.overwrite = overwrite;
+
+    scene->parse_parameters(prm, context);
+
+    seiche::io::prepare_output_directory(context.output_directory, overwrite);
+    {
+      std::ostringstream used;
+      prm.print_parameters(used, dealii::ParameterHandler::PRM);
+      seiche::io::write_file_atomically(context.output_directory / "parameters_used.prm",
+                                        used.str());
+    }
+    std::cout << "Seiche: scene '" << scene_name << "' from " << context.prm_file.string()
+              << "\n        output in " << context.output_directory.string() << std::endl;
+
+    scene->run(context);
+
+    const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    std::cout << "Seiche: scene '" << scene_name << "' finished in " << wall << " s" << std::endl;
+    return 0;
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  try
+    {
+      std::string prm_file, output_override;
+      bool        overwrite = false;
+      for (int i = 1; i < argc; ++i)
+        {
+          const std::string arg = argv[i];
+          if (arg == "--help" || arg == "-h")
+            {
+              print_help(std::cout);
+              return 0;
+            }
+          else if (arg == "--print-parameters")
+            {
+              if (i + 1 >= argc)
+                throw std::invalid_argument("--print-parameters needs a scene name");
+              seiche::app::print_default_parameters(seiche::app::find_scene(argv[i + 1]),
+                                                    std::cout);
+              return 0;
+            }
+          else if (arg == "--output")
+            {
+              if (i + 1 >= argc)
+                throw std::invalid_argument("--output needs a folder");
+              output_override = argv[++i];
+            }
+          else if (arg == "--overwrite")
+            overwrite = true;
+          else if (!arg.empty() && arg[0] == '-')
+            throw std::invalid_argument("unknown option '" + arg + "' (see seiche --help)");
+          else if (prm_file.empty())
+            prm_file = arg;
+          else
+            throw std::invalid_argument("more than one parameter file given ('" + prm_file +
+                                        "' and '" + arg + "')");
+        }
+      if (prm_file.empty())
+        {
+          print_help(std::cerr);
+          return 2;
+        }
+      return run_scene(prm_file, output_override, overwrite);
+    }
+  catch (const dealii::ExceptionBase &e)
+    {
+      std::cerr << "\nseiche: error: " << e.get_exc_message() << std::endl;
+      return 1;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "\nseiche: error: " << e.what() << std::endl;
+      return 1;
+    }
+}

@@ -1,0 +1,30 @@
+#include <seiche/app/scene.h>
+#include <seiche/app/scenes.h>
+
+#include <stdexcept>
+
+namespace seiche::app
+{
+  const std::vector<SceneInfo> &registered_scenes()
+  {
+    static const std::vector<SceneInfo> scenes = {
+      {"load-cell static",
+       "linear-elastic FE model of the S-beam load cell (or any gmsh mesh) under load cases, "
+       "with mesh-convergence series and a yield-margin report",
+       &create_load_cell_static_scene},
+    };
+    return scenes;
+  }
+
+  const SceneInfo &find_scene(const std::string &name)
+  {
+    std::string known;
+    for (const auto &info : registered_scenes())
+      {
+        if (info.name == name)
+          return info;
+        known += "\n  '" + info.name + "'";
+      }
+    throw std::runtime_error("unknown scene '" + name + "'; known scenes:" + known);
+  }
+} // namespace seiche::app
