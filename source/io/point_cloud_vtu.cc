@@ -51,7 +51,7 @@ namespace seiche::io
 
     AtomicOutputFile file(path);
     DataOutBase::VtkFlags flags;
-    flags.compression_level = DataOutBase::CompressionLevel::best_speed;
+    flags.compression_level = DataOutBase::VtkFlags::best_speed;
     DataOutBase::write_vtu(patches, names, vector_ranges, flags, file.stream());
     file.commit();
   }
