@@ -118,7 +118,7 @@ int main(int argc, char **argv)
     }
   catch (const dealii::ExceptionBase &e)
     {
-      std::cerr << "\nseiche: error: " << e.get_exc_message() << std::endl;
+      std::cerr << "\nseiche: error: " << std::string(e.what()) << std::endl;
       return 1;
     }
   catch (const std::exception &e)

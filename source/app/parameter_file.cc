@@ -35,7 +35,7 @@ namespace seiche::app
     catch (const dealii::ExceptionBase &e)
       {
         throw std::runtime_error("cannot read parameter file '" + prm_file.string() +
-                                 "':\n" + e.get_exc_message());
+                                 "':\n" + std::string(e.what()));
       }
     const std::string name = prm.get("Scene");
     if (name.empty())
@@ -56,7 +56,7 @@ namespace seiche::app
     catch (const dealii::ExceptionBase &e)
       {
         throw std::runtime_error("error in parameter file '" + prm_file.string() + "':\n" +
-                                 e.get_exc_message());
+                                 std::string(e.what()));
       }
   }
 

@@ -1,0 +1,210 @@
+// Linear elastostatics on a gmsh (or deal.II) mesh, after deal.II's step-8, with the solver
+// and bookkeeping a production code needs:
+//  - tetrahedra (FE_SimplexP, MappingFE) or hexahedra (FE_Q, MappingQ) of degree 1 or 2;
+//  - assembly in parallel with WorkStream, of the stiffness matrix twice in one pass: plain
+//    (for reactions, K u − f) and with the Dirichlet rows and columns condensed (for CG);
+//  - CG preconditioned with Trilinos ML smoothed aggregation given the rigid-body modes
+//    (3 translations + 3 rotations in 3-D) built from the DoF support points, since 9.4 has
+//    no helper for the rotations (notes.md);
+//  - one factorisation-free setup shared by every load case: supports are fixed for the
+//    model, loads vary per case; a rigid (RBE2-like) coupling is solved exactly by
+//    superposing the unit rigid motions of its surface (static condensation of the
+//    interface, the Guyan part of Craig–Bampton);
+//  - von Mises stress evaluated at the vertices of every cell, where the linear (P2) or
+//    constant (P1) stress of a simplex takes its extremes, split into the peak of the body and
+//    the peak next to idealised load introductions (clamps, rigid couplings), which does not
+//    converge under refinement;
+//  - TimerOutput sections for setup, assembly, preconditioner, solve and output.
+#pragma once
+
+#include <seiche/fe/gmsh_mesh.h>
+#include <seiche/fe/load_case.h>
+#include <seiche/fe/material.h>
+
+#include <deal.II/base/timer.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace seiche::fe
+{
+  struct StressPeak
+  {
+    double  von_mises = 0;         ///< Pa
+    Vector3 location  = {{0, 0, 0}}; ///< m
+  };
+
+  struct SurfaceWrench
+  {
+    Vector3 force           = {{0, 0, 0}}; ///< N, the force the surface receives from outside
+    Vector3 moment          = {{0, 0, 0}}; ///< N m, about reference_point
+    Vector3 reference_point = {{0, 0, 0}};
+  };
+
+  /// One solved load case.
+  struct StaticSolution
+  {
+    std::string                          load_case;
+    dealii::TrilinosWrappers::MPI::Vector displacement;
+    /// Peak von Mises outside the load-introduction zones (the converging hot spots).
+    StressPeak peak_body;
+    /// Peak von Mises within the load-introduction zones (singular, reported apart).
+    StressPeak peak_load_introduction;
+    /// Reactions of supports and rigid couplings: the wrench each surface receives.
+    std::map<std::string, SurfaceWrench> surface_wrenches;
+    /// Rigid motion (u_x, u_y, u_z, θ_x, θ_y, θ_z) of each rigid coupling's reference point.
+    std::map<std::string, std::array<double, 6>> coupling_motions;
+    unsigned int cg_iterations = 0;
+  };
+
+  template <int dim>
+  class ElasticityProblem
+  {
+  public:
+    struct Settings
+    {
+      unsigned int degree = 2;
+      /// 2-D only: plane stress instead of plane strain.
+      bool         plane_stress = false;
+      double       relative_tolerance = 1e-10;
+      unsigned int max_iterations     = 5000;
+      /// Points closer than this to a clamped or rigidly coupled surface belong to its
+      /// load-introduction zone (m); 0 puts every point in the body.
+      double load_introduction_distance = 0;
+    };
+
+    ElasticityProblem(const dealii::Triangulation<dim> &triangulation,
+                      const PhysicalGroups             &groups,
+                      const IsotropicElasticMaterial   &material,
+                      const Settings                   &settings);
+    ~ElasticityProblem();
+
+    /// Distribute DoFs, build the constraints of the supports and of the rigid couplings, and
+    /// the sparsity pattern. Throws naming the group when a surface does not exist or holds no
+    /// boundary face.
+    void setup_system(const std::vector<Support>     &supports,
+                      const std::vector<std::string> &rigid_coupling_surfaces);
+
+    /// Assemble the stiffness matrix (plain and condensed) and set up the AMG preconditioner.
+    void assemble_system();
+
+    /// Assemble the consistent mass matrix (plain, unconstrained), e.g. for modal analysis.
+    void assemble_mass_matrix();
+
+    /// Solve one load case (every load must name an existing surface).
+    StaticSolution solve(const LoadCase &load_case);
+
+    /// Solve K u = f with u prescribed at the constrained DoFs (`dirichlet` holds those values,
+    /// the rest of it is ignored); returns CG iterations.
+    unsigned int solve_linear_system(const dealii::TrilinosWrappers::MPI::Vector &f,
+                                     const dealii::TrilinosWrappers::MPI::Vector &dirichlet,
+                                     dealii::TrilinosWrappers::MPI::Vector       &u);
+
+    /// The load vector of a load case without its rigid remote loads.
+    dealii::TrilinosWrappers::MPI::Vector assemble_load_vector(const LoadCase &load_case);
+
+    /// Displacement field of the unit rigid motion `mode` (0–2 translations, 3–5 rotations
+    /// about `reference`; in 2-D 0, 1 translations and 2 the rotation) on every DoF.
+    dealii::TrilinosWrappers::MPI::Vector rigid_motion(unsigned int mode,
+                                                       const Vector3 &reference) const;
+
+    /// The wrench that the constrained DoFs of `surface` receive for the displacement u and
+    /// load f (r = K u − f summed over the surface, moments about `reference`).
+    SurfaceWrench surface_wrench(const std::string                           &surface,
+                                 const dealii::TrilinosWrappers::MPI::Vector &u,
+                                 const dealii::TrilinosWrappers::MPI::Vector &f,
+                                 const Vector3                               &reference) const;
+
+    /// Area-weighted centroid of a named surface.
+    Vector3 surface_centroid(const std::string &surface) const;
+    double  surface_area(const std::string &surface) const;
+
+    /// Von Mises peaks of a displacement field (see Settings::load_introduction_distance).
+    std::pair<StressPeak, StressPeak> stress_peaks(const dealii::TrilinosWrappers::MPI::Vector &u) const;
+
+    /// Von Mises stress and the Cauchy stress tensor (Voigt order xx, yy, zz, yz, xz, xy) at a
+    /// point given as a cell and a point in its reference cell.
+    std::array<double, 6>
+    stress_at(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+              const dealii::Point<dim>                                     &reference_point,
+              const dealii::TrilinosWrappers::MPI::Vector                  &u) const;
+
+    /// Write displacement, von Mises stress and the stress tensor (VTU).
+    void output_results(const StaticSolution &solution, const std::filesystem::path &vtu) const;
+
+    const dealii::DoFHandler<dim>          &get_dof_handler() const { return dof_handler; }
+    const dealii::Mapping<dim>             &get_mapping() const { return *mapping; }
+    const dealii::FiniteElement<dim>       &get_fe() const { return *fe; }
+    const dealii::AffineConstraints<double> &get_constraints() const { return constraints; }
+    const dealii::TrilinosWrappers::SparseMatrix &get_stiffness_matrix() const { return stiffness_matrix; }
+    const dealii::TrilinosWrappers::SparseMatrix &get_mass_matrix() const { return mass_matrix; }
+    const dealii::IndexSet &surface_dofs(const std::string &surface) const;
+    const IsotropicElasticMaterial &get_material() const { return material; }
+    const Settings                 &get_settings() const { return settings; }
+    dealii::TimerOutput            &get_timer() { return timer; }
+    bool                            is_simplex_mesh() const { return simplex; }
+
+  private:
+    /// Elasticity tensor-free form of σ(ε) = λ tr(ε) I + 2 μ ε, with the plane-stress λ in 2-D.
+    double effective_lambda() const;
+    void   check_surface(const std::string &surface) const;
+    dealii::types::boundary_id boundary_id(const std::string &surface) const;
+    bool in_load_introduction_zone(const dealii::Point<dim> &p) const;
+
+    const dealii::Triangulation<dim> &triangulation;
+    PhysicalGroups                    groups;
+    IsotropicElasticMaterial          material;
+    Settings                          settings;
+    bool                              simplex;
+
+    std::unique_ptr<dealii::FiniteElement<dim>> fe;
+    std::unique_ptr<dealii::Mapping<dim>>       mapping;
+    std::unique_ptr<dealii::Quadrature<dim>>     quadrature;
+    std::unique_ptr<dealii::Quadrature<dim - 1>> face_quadrature;
+    dealii::DoFHandler<dim>                     dof_handler;
+
+    std::vector<Support>                      supports;
+    std::vector<std::string>                  rigid_surfaces;
+    std::map<std::string, dealii::IndexSet>   dofs_of_surface;
+    std::map<std::string, Vector3>            rigid_reference_points;
+    std::vector<dealii::Point<dim>>           support_points;
+    /// Bounding boxes of the clamped and rigidly coupled surfaces, widened by the
+    /// load-introduction distance.
+    std::vector<std::pair<dealii::Point<dim>, dealii::Point<dim>>> load_introduction_boxes;
+
+    dealii::AffineConstraints<double>       constraints;
+    dealii::TrilinosWrappers::SparseMatrix  stiffness_matrix;  ///< K, no constraints
+    dealii::TrilinosWrappers::SparseMatrix  condensed_matrix;  ///< K with Dirichlet rows/columns
+    dealii::TrilinosWrappers::SparseMatrix  mass_matrix;
+    dealii::TrilinosWrappers::PreconditionAMG preconditioner;
+    std::vector<double>                     null_space; ///< rigid-body modes, column-major
+
+    /// Unit rigid motions of every rigid coupling: solution fields and the wrenches they
+    /// cause on every rigid surface, computed on first use and shared by all load cases.
+    struct UnitMotions
+    {
+      std::vector<dealii::TrilinosWrappers::MPI::Vector> fields;
+      dealii::FullMatrix<double>                         wrench_matrix;
+      bool                                               ready = false;
+    };
+    UnitMotions unit_motions;
+    void        compute_unit_motions();
+
+    mutable dealii::TimerOutput timer;
+  };
+
+  /// Number of rigid-body modes in `dim` dimensions (3 or 6).
+  constexpr unsigned int n_rigid_modes(int dim) { return dim == 2 ? 3 : 6; }
+} // namespace seiche::fe

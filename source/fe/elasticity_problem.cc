@@ -1,0 +1,1006 @@
+#include <seiche/fe/elasticity_problem.h>
+#include <seiche/fe/von_mises.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/work_stream.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_simplex_p.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_fe.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/data_postprocessor.h>
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace seiche::fe
+{
+  using namespace dealii;
+  using TrilinosVector = TrilinosWrappers::MPI::Vector;
+
+  namespace
+  {
+    template <int dim>
+    Vector3 to_vector3(const Point<dim> &p)
+    {
+      Vector3 v{{0, 0, 0}};
+      for (unsigned d = 0; d < dim; ++d)
+        v[d] = p[d];
+      return v;
+    }
+
+    Vector3 cross(const Vector3 &a, const Vector3 &b)
+    {
+      return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+    }
+
+    /// Index into a wrench (F_x, F_y, F_z, M_x, M_y, M_z) of rigid mode `mode`.
+    template <int dim>
+    unsigned int wrench_component(const unsigned int mode)
+    {
+      return dim == 3 ? mode : (mode < 2 ? mode : 5);
+    }
+
+    double wrench_value(const SurfaceWrench &w, const unsigned int c)
+    {
+      return c < 3 ? w.force[c] : w.moment[c - 3];
+    }
+
+    template <int dim>
+    Quadrature<dim> vertex_quadrature(const ReferenceCell &reference_cell)
+    {
+      std::vector<Point<dim>> points;
+      for (const unsigned int v : reference_cell.vertex_indices())
+        points.push_back(reference_cell.template vertex<dim>(v));
+      return Quadrature<dim>(points, std::vector<double>(points.size(), 1.0));
+    }
+
+    TrilinosVector make_vector(const types::global_dof_index n)
+    {
+      return TrilinosVector(complete_index_set(n), MPI_COMM_SELF);
+    }
+
+    /// Output of σ_vm and σ from the displacement gradient (step-8/step-18 pattern).
+    template <int dim>
+    class StressPostprocessor : public DataPostprocessor<dim>
+    {
+    public:
+      StressPostprocessor(double lambda, double mu, bool plane_stress)
+        : lambda(lambda), mu(mu), plane_stress(plane_stress)
+      {}
+
+      void evaluate_vector_field(const DataPostprocessorInputs::Vector<dim> &inputs,
+                                 std::vector<Vector<double>> &computed) const override
+      {
+        for (unsigned int q = 0; q < inputs.solution_gradients.size(); ++q)
+          {
+            SymmetricTensor<2, dim> strain;
+            for (unsigned i = 0; i < dim; ++i)
+              for (unsigned j = i; j < dim; ++j)
+                strain[i][j] = 0.5 * (inputs.solution_gradients[q][i][j] +
+                                      inputs.solution_gradients[q][j][i]);
+            const auto s = cauchy_stress<dim>(strain, lambda, mu, plane_stress);
+            computed[q](0) = von_mises(s);
+            const unsigned order[6] = {0, 1, 2, 3, 4, 5};
+            for (unsigned k = 0; k < 6; ++k)
+              computed[q](1 + k) = s[order[k]];
+          }
+      }
+
+      std::vector<std::string> get_names() const override
+      {
+        return {"von_mises", "stress_xx", "stress_yy", "stress_zz",
+                "stress_yz", "stress_xz", "stress_xy"};
+      }
+
+      std::vector<DataComponentInterpretation::DataComponentInterpretation>
+      get_data_component_interpretation() const override
+      {
+        return std::vector<DataComponentInterpretation::DataComponentInterpretation>(
+          7, DataComponentInterpretation::component_is_scalar);
+      }
+
+      UpdateFlags get_needed_update_flags() const override { return update_gradients; }
+
+    private:
+      double lambda, mu;
+      bool   plane_stress;
+    };
+  } // namespace
+
+  template <int dim>
+  ElasticityProblem<dim>::ElasticityProblem(const Triangulation<dim>       &triangulation,
+                                            const PhysicalGroups           &groups,
+                                            const IsotropicElasticMaterial &material,
+                                            const Settings                 &settings)
+    : triangulation(triangulation)
+    , groups(groups)
+    , material(material)
+    , settings(settings)
+    , simplex(triangulation.all_reference_cells_are_simplex())
+    , dof_handler(triangulation)
+    , timer(std::cout, TimerOutput::never, TimerOutput::wall_times)
+  {
+    material.check();
+    if (settings.degree < 1 || settings.degree > 3)
+      throw std::invalid_argument("finite element degree must be 1, 2 or 3 (got " +
+                                  std::to_string(settings.degree) + ")");
+    if (!simplex && !triangulation.all_reference_cells_are_hyper_cube())
+      throw std::invalid_argument("mixed meshes (simplices and hexahedra) are not supported");
+    if (simplex)
+      {
+        fe = std::make_unique<FESystem<dim>>(FE_SimplexP<dim>(settings.degree), dim);
+        mapping = std::make_unique<MappingFE<dim>>(FE_SimplexP<dim>(1));
+        // Degree 2p − 2 integrands (stiffness) are exact with p points per direction.
+        quadrature      = std::make_unique<QGaussSimplex<dim>>(settings.degree + 1);
+        face_quadrature = std::make_unique<QGaussSimplex<dim - 1>>(settings.degree + 1);
+      }
+    else
+      {
+        fe      = std::make_unique<FESystem<dim>>(FE_Q<dim>(settings.degree), dim);
+        mapping = std::make_unique<MappingQ<dim>>(settings.degree);
+        quadrature      = std::make_unique<QGauss<dim>>(settings.degree + 1);
+        face_quadrature = std::make_unique<QGauss<dim - 1>>(settings.degree + 1);
+      }
+  }
+
+  template <int dim>
+  ElasticityProblem<dim>::~ElasticityProblem()
+  {
+    dof_handler.clear();
+  }
+
+  template <int dim>
+  double ElasticityProblem<dim>::effective_lambda() const
+  {
+    const double l = material.lambda(), m = material.mu();
+    return (dim == 2 && settings.plane_stress) ? 2 * l * m / (l + 2 * m) : l;
+  }
+
+  template <int dim>
+  types::boundary_id ElasticityProblem<dim>::boundary_id(const std::string &surface) const
+  {
+    return static_cast<types::boundary_id>(groups.boundary_id(surface));
+  }
+
+  template <int dim>
+  void ElasticityProblem<dim>::check_surface(const std::string &surface) const
+  {
+    const types::boundary_id id = boundary_id(surface);
+    for (const auto &face : triangulation.active_face_iterators())
+      if (face->at_boundary() && face->boundary_id() == id)
+        return;
+    throw std::invalid_argument("physical group '" + surface +
+                                "' holds no boundary face of the mesh: a load or support on it "
+                                "would act on nothing");
+  }
+
+  template <int dim>
+  const IndexSet &ElasticityProblem<dim>::surface_dofs(const std::string &surface) const
+  {
+    const auto it = dofs_of_surface.find(surface);
+    if (it == dofs_of_surface.end())
+      throw std::logic_error("surface '" + surface + "' is neither supported nor coupled");
+    return it->second;
+  }
+
+  template <int dim>
+  void ElasticityProblem<dim>::setup_system(const std::vector<Support>     &supports_,
+                                            const std::vector<std::string> &rigid_surfaces_)
+  {
+    TimerOutput::Scope t(timer, "setup");
+    supports       = supports_;
+    rigid_surfaces = rigid_surfaces_;
+    for (const auto &s : supports)
+      check_surface(s.surface);
+    for (const auto &s : rigid_surfaces)
+      {
+        check_surface(s);
+        for (const auto &support : supports)
+          if (support.surface == s)
+            throw std::invalid_argument("surface '" + s +
+                                        "' is both supported and rigidly coupled to a load");
+      }
+
+    dof_handler.distribute_dofs(*fe);
+    support_points.resize(dof_handler.n_dofs());
+    DoFTools::map_dofs_to_support_points(*mapping, dof_handler, support_points);
+
+    // DoFs of each named surface, and the constraints: supports by component, rigid couplings
+    // on all components. The constraints are homogeneous; prescribed values enter through the
+    // `dirichlet` vector of solve_linear_system().
+    constraints.clear();
+    dofs_of_surface.clear();
+    load_introduction_boxes.clear();
+    auto add_box = [this](const std::string &surface) {
+      Point<dim>               lo, hi;
+      bool                     first = true;
+      const types::boundary_id id    = boundary_id(surface);
+      for (const auto &face : triangulation.active_face_iterators())
+        if (face->at_boundary() && face->boundary_id() == id)
+          for (const unsigned v : face->vertex_indices())
+            {
+              const Point<dim> &p = face->vertex(v);
+              for (unsigned d = 0; d < dim; ++d)
+                {
+                  lo[d] = first ? p[d] : std::min(lo[d], p[d]);
+                  hi[d] = first ? p[d] : std::max(hi[d], p[d]);
+                }
+              first = false;
+            }
+      for (unsigned d = 0; d < dim; ++d)
+        {
+          lo[d] -= settings.load_introduction_distance;
+          hi[d] += settings.load_introduction_distance;
+        }
+      load_introduction_boxes.emplace_back(lo, hi);
+    };
+
+    const FEValuesExtractors::Vector displacement(0);
+    for (const auto &support : supports)
+      {
+        IndexSet all(dof_handler.n_dofs());
+        for (unsigned c = 0; c < dim; ++c)
+          if (support.components[c])
+            {
+              ComponentMask mask(dim, false);
+              mask.set(c, true);
+              const IndexSet dofs =
+                DoFTools::extract_boundary_dofs(dof_handler, mask, {boundary_id(support.surface)});
+              all.add_indices(dofs);
+              for (const auto i : dofs)
+                if (!constraints.is_constrained(i))
+                  constraints.add_line(i);
+            }
+        dofs_of_surface[support.surface].add_indices(all);
+        bool full = true;
+        for (unsigned c = 0; c < dim; ++c)
+          full = full && support.components[c];
+        if (full)
+          add_box(support.surface);
+      }
+    for (auto &[name, set] : dofs_of_surface)
+      set.set_size(dof_handler.n_dofs());
+    for (const auto &surface : rigid_surfaces)
+      {
+        const IndexSet dofs =
+          DoFTools::extract_boundary_dofs(dof_handler, ComponentMask(), {boundary_id(surface)});
+        dofs_of_surface[surface] = dofs;
+        for (const auto i : dofs)
+          if (!constraints.is_constrained(i))
+            constraints.add_line(i);
+        rigid_reference_points[surface] = surface_centroid(surface);
+        add_box(surface);
+      }
+    constraints.close();
+    if (constraints.n_constraints() == 0)
+      throw std::invalid_argument("the model has no support and no rigid coupling: it is free "
+                                  "to move and a static solution does not exist");
+
+    DynamicSparsityPattern dsp(dof_handler.n_dofs());
+    DoFTools::make_sparsity_pattern(dof_handler, dsp);
+    SparsityPattern pattern;
+    pattern.copy_from(dsp);
+    stiffness_matrix.reinit(pattern);
+    condensed_matrix.reinit(pattern);
+    unit_motions = UnitMotions();
+  }
+
+  template <int dim>
+  void ElasticityProblem<dim>::assemble_system()
+  {
+    {
+      TimerOutput::Scope t(timer, "assembly");
+      stiffness_matrix = 0;
+      condensed_matrix = 0;
+
+      struct Scratch
+      {
+        Scratch(const Mapping<dim> &m, const FiniteElement<dim> &f, const Quadrature<dim> &q)
+          : fe_values(m, f, q, update_gradients | update_JxW_values)
+          , sym_grad(f.n_dofs_per_cell())
+          , div(f.n_dofs_per_cell())
+        {}
+        Scratch(const Scratch &s)
+          : fe_values(s.fe_values.get_mapping(), s.fe_values.get_fe(),
+                      s.fe_values.get_quadrature(), s.fe_values.get_update_flags())
+          , sym_grad(s.sym_grad.size())
+          , div(s.div.size())
+        {}
+        FEValues<dim>                        fe_values;
+        std::vector<SymmetricTensor<2, dim>> sym_grad;
+        std::vector<double>                  div;
+      };
+      struct Copy
+      {
+        FullMatrix<double>                   cell_matrix;
+        std::vector<types::global_dof_index> dof_indices;
+      };
+
+      const double                     lambda = effective_lambda();
+      const double                     mu     = material.mu();
+      const FEValuesExtractors::Vector displacement(0);
+      const unsigned int               n      = fe->n_dofs_per_cell();
+
+      // K_e = Σ_q (λ div φ_i div φ_j + 2 μ ε(φ_i) : ε(φ_j)) JxW; only the lower triangle is
+      // computed, the matrix is symmetric.
+      auto worker = [&](const typename DoFHandler<dim>::active_cell_iterator &cell,
+                        Scratch &scratch, Copy &copy) {
+        scratch.fe_values.reinit(cell);
+        copy.cell_matrix.reinit(n, n);
+        copy.dof_indices.resize(n);
+        cell->get_dof_indices(copy.dof_indices);
+        for (const unsigned q : scratch.fe_values.quadrature_point_indices())
+          {
+            const double JxW = scratch.fe_values.JxW(q);
+            for (unsigned i = 0; i < n; ++i)
+              {
+                scratch.sym_grad[i] = scratch.fe_values[displacement].symmetric_gradient(i, q);
+                scratch.div[i]      = trace(scratch.sym_grad[i]);
+              }
+            for (unsigned i = 0; i < n; ++i)
+              {
+                const double                   ldiv = lambda * scratch.div[i] * JxW;
+                const SymmetricTensor<2, dim> &ei   = scratch.sym_grad[i];
+                for (unsigned j = 0; j <= i; ++j)
+                  copy.cell_matrix(i, j) +=
+                    ldiv * scratch.div[j] + 2 * mu * JxW * (ei * scratch.sym_grad[j]);
+              }
+          }
+        for (unsigned i = 0; i < n; ++i)
+          for (unsigned j = i + 1; j < n; ++j)
+            copy.cell_matrix(i, j) = copy.cell_matrix(j, i);
+      };
+      auto copier = [&](const Copy &copy) {
+        stiffness_matrix.add(copy.dof_indices, copy.cell_matrix);
+        constraints.distribute_local_to_global(copy.cell_matrix, copy.dof_indices,
+                                               condensed_matrix);
+      };
+      WorkStream::run(dof_handler.begin_active(), dof_handler.end(), worker, copier,
+                      Scratch(*mapping, *fe, *quadrature), Copy());
+      stiffness_matrix.compress(VectorOperation::add);
+      condensed_matrix.compress(VectorOperation::add);
+    }
+
+    TimerOutput::Scope t(timer, "preconditioner setup");
+    // Near-null space for smoothed aggregation: the rigid-body modes evaluated at the support
+    // points (ML's "pre-computed" null space).
+    const unsigned n_modes = n_rigid_modes(dim);
+    const auto     n_dofs  = dof_handler.n_dofs();
+    null_space.assign(n_modes * n_dofs, 0.0);
+    std::vector<unsigned char> component(n_dofs);
+    {
+      std::vector<types::global_dof_index> idx(fe->n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          cell->get_dof_indices(idx);
+          for (unsigned i = 0; i < idx.size(); ++i)
+            component[idx[i]] = fe->system_to_component_index(i).first;
+        }
+    }
+    for (types::global_dof_index i = 0; i < n_dofs; ++i)
+      {
+        const unsigned    c = component[i];
+        const Point<dim> &x = support_points[i];
+        null_space[c * n_dofs + i] = 1.0;
+        if constexpr (dim == 2)
+          null_space[2 * n_dofs + i] = (c == 0 ? -x[1] : x[0]);
+        else
+          {
+            // Rotations about x, y, z: u = e_k × x.
+            null_space[3 * n_dofs + i] = (c == 1 ? -x[2] : (c == 2 ? x[1] : 0.0));
+            null_space[4 * n_dofs + i] = (c == 0 ? x[2] : (c == 2 ? -x[0] : 0.0));
+            null_space[5 * n_dofs + i] = (c == 0 ? -x[1] : (c == 1 ? x[0] : 0.0));
+          }
+      }
+
+    TrilinosWrappers::PreconditionAMG::AdditionalData amg;
+    amg.elliptic              = true;
+    amg.higher_order_elements = settings.degree > 1;
+    amg.aggregation_threshold = 1e-2;
+    amg.smoother_sweeps       = 2;
+    DoFTools::extract_constant_modes(dof_handler, ComponentMask(), amg.constant_modes);
+    Teuchos::ParameterList              ml;
+    std::unique_ptr<Epetra_MultiVector> constant_modes;
+    amg.set_parameters(ml, constant_modes, condensed_matrix);
+    ml.set("null space: type", "pre-computed");
+    ml.set("null space: dimension", static_cast<int>(n_modes));
+    ml.set("null space: vectors", null_space.data());
+    ml.set("null space: add default vectors", false);
+    preconditioner.initialize(condensed_matrix, ml);
+  }
+
+  template <int dim>
+  void ElasticityProblem<dim>::assemble_mass_matrix()
+  {
+    TimerOutput::Scope t(timer, "mass matrix assembly");
+    if (mass_matrix.m() != dof_handler.n_dofs())
+      {
+        DynamicSparsityPattern dsp(dof_handler.n_dofs());
+        DoFTools::make_sparsity_pattern(dof_handler, dsp);
+        SparsityPattern pattern;
+        pattern.copy_from(dsp);
+        mass_matrix.reinit(pattern);
+      }
+    mass_matrix = 0;
+    // M_e = Σ_q ρ φ_i · φ_j JxW, exact for degree-2p integrands with p + 1 points.
+    std::unique_ptr<Quadrature<dim>> q_mass;
+    if (simplex)
+      q_mass = std::make_unique<QGaussSimplex<dim>>(settings.degree + 1);
+    else
+      q_mass = std::make_unique<QGauss<dim>>(settings.degree + 1);
+    FEValues<dim>      fe_values(*mapping, *fe, *q_mass, update_values | update_JxW_values);
+    const unsigned     n = fe->n_dofs_per_cell();
+    FullMatrix<double> cell_matrix(n, n);
+    std::vector<types::global_dof_index> idx(n);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        cell_matrix = 0;
+        for (const unsigned q : fe_values.quadrature_point_indices())
+          for (unsigned i = 0; i < n; ++i)
+            {
+              const unsigned ci = fe->system_to_component_index(i).first;
+              for (unsigned j = 0; j < n; ++j)
+                if (fe->system_to_component_index(j).first == ci)
+                  cell_matrix(i, j) += material.density * fe_values.shape_value(i, q) *
+                                       fe_values.shape_value(j, q) * fe_values.JxW(q);
+            }
+        cell->get_dof_indices(idx);
+        mass_matrix.add(idx, cell_matrix);
+      }
+    mass_matrix.compress(VectorOperation::add);
+  }
+
+  template <int dim>
+  double ElasticityProblem<dim>::surface_area(const std::string &surface) const
+  {
+    const types::boundary_id id = boundary_id(surface);
+    FEFaceValues<dim>        fv(*mapping, *fe, *face_quadrature, update_JxW_values);
+    double                   area = 0;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const unsigned f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
+          {
+            fv.reinit(cell, f);
+            for (const unsigned q : fv.quadrature_point_indices())
+              area += fv.JxW(q);
+          }
+    return area;
+  }
+
+  template <int dim>
+  Vector3 ElasticityProblem<dim>::surface_centroid(const std::string &surface) const
+  {
+    const types::boundary_id id = boundary_id(surface);
+    FEFaceValues<dim> fv(*mapping, *fe, *face_quadrature, update_JxW_values | update_quadrature_points);
+    double            area = 0;
+    Point<dim>        moment;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const unsigned f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
+          {
+            fv.reinit(cell, f);
+            for (const unsigned q : fv.quadrature_point_indices())
+              {
+                area += fv.JxW(q);
+                moment += fv.JxW(q) * fv.quadrature_point(q);
+              }
+          }
+    return to_vector3<dim>(Point<dim>(moment / area));
+  }
+
+  template <int dim>
+  TrilinosVector ElasticityProblem<dim>::assemble_load_vector(const LoadCase &load_case)
+  {
+    TimerOutput::Scope t(timer, "load vector");
+    TrilinosVector     f_out = make_vector(dof_handler.n_dofs());
+    Vector<double>     f(dof_handler.n_dofs());
+    const unsigned     n = fe->n_dofs_per_cell();
+    Vector<double>     cell_rhs(n);
+    std::vector<types::global_dof_index> idx(n);
+
+    // Body force ρ g.
+    bool has_gravity = false;
+    for (unsigned d = 0; d < dim; ++d)
+      has_gravity = has_gravity || load_case.gravity[d] != 0;
+    if (has_gravity)
+      {
+        FEValues<dim> fv(*mapping, *fe, *quadrature, update_values | update_JxW_values);
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          {
+            fv.reinit(cell);
+            cell_rhs = 0;
+            for (const unsigned q : fv.quadrature_point_indices())
+              for (unsigned i = 0; i < n; ++i)
+                {
+                  const unsigned c = fe->system_to_component_index(i).first;
+                  cell_rhs(i) += material.density * load_case.gravity[c] *
+                                 fv.shape_value(i, q) * fv.JxW(q);
+                }
+            cell->get_dof_indices(idx);
+            for (unsigned i = 0; i < n; ++i)
+              f(idx[i]) += cell_rhs(i);
+          }
+      }
+
+    // Surface loads: a traction function per surface, summed over the load's kinds.
+    using TractionOf = std::function<Vector3(const Point<dim> &, const Tensor<1, dim> &)>;
+    std::vector<std::pair<types::boundary_id, TractionOf>> surface_loads;
+    for (const auto &[surface, t] : load_case.tractions)
+      {
+        check_surface(surface);
+        surface_loads.emplace_back(boundary_id(surface),
+                                   [t](const Point<dim> &, const Tensor<1, dim> &) { return t; });
+      }
+    for (const auto &[surface, fn] : load_case.traction_functions)
+      {
+        check_surface(surface);
+        surface_loads.emplace_back(boundary_id(surface),
+                                   [fn](const Point<dim> &x, const Tensor<1, dim> &) {
+                                     return fn(to_vector3<dim>(x));
+                                   });
+      }
+    for (const auto &[surface, p] : load_case.pressures)
+      {
+        check_surface(surface);
+        surface_loads.emplace_back(boundary_id(surface),
+                                   [p](const Point<dim> &, const Tensor<1, dim> &normal) {
+                                     Vector3 t{{0, 0, 0}};
+                                     for (unsigned d = 0; d < dim; ++d)
+                                       t[d] = -p * normal[d];
+                                     return t;
+                                   });
+      }
+    for (const auto &load : load_case.remote_loads)
+      {
+        check_surface(load.surface);
+        if (load.coupling != Coupling::averaging)
+          continue;
+        // Averaging coupling: t = F/A + ω × r with J ω = M_c (moment about the centroid c).
+        const Vector3 c    = surface_centroid(load.surface);
+        const double  area = surface_area(load.surface);
+        Vector3       m_c  = load.moment;
+        if (load.reference_point)
+          {
+            Vector3 arm;
+            for (unsigned d = 0; d < 3; ++d)
+              arm[d] = (*load.reference_point)[d] - c[d];
+            const Vector3 extra = cross(arm, load.force);
+            for (unsigned d = 0; d < 3; ++d)
+              m_c[d] += extra[d];
+          }
+        FullMatrix<double>       J(3, 3);
+        const types::boundary_id id = boundary_id(load.surface);
+        FEFaceValues<dim> fvq(*mapping, *fe, *face_quadrature, update_JxW_values | update_quadrature_points);
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          for (const unsigned fi : cell->face_indices())
+            if (cell->face(fi)->at_boundary() && cell->face(fi)->boundary_id() == id)
+              {
+                fvq.reinit(cell, fi);
+                for (const unsigned q : fvq.quadrature_point_indices())
+                  {
+                    Vector3 r = to_vector3<dim>(fvq.quadrature_point(q));
+                    for (unsigned d = 0; d < 3; ++d)
+                      r[d] -= c[d];
+                    const double rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+                    for (unsigned a = 0; a < 3; ++a)
+                      for (unsigned b = 0; b < 3; ++b)
+                        J(a, b) += ((a == b ? rr : 0.0) - r[a] * r[b]) * fvq.JxW(q);
+                  }
+              }
+        Vector3 omega{{0, 0, 0}};
+        if constexpr (dim == 2)
+          omega[2] = m_c[2] / J(2, 2);
+        else
+          {
+            FullMatrix<double> J_inv(3, 3);
+            J_inv.invert(J);
+            for (unsigned a = 0; a < 3; ++a)
+              for (unsigned b = 0; b < 3; ++b)
+                omega[a] += J_inv(a, b) * m_c[b];
+          }
+        const Vector3 force = load.force;
+        surface_loads.emplace_back(id, [=](const Point<dim> &x, const Tensor<1, dim> &) {
+          Vector3 r = to_vector3<dim>(x);
+          for (unsigned d = 0; d < 3; ++d)
+            r[d] -= c[d];
+          const Vector3 w = cross(omega, r);
+          Vector3       t;
+          for (unsigned d = 0; d < 3; ++d)
+            t[d] = force[d] / area + w[d];
+          return t;
+        });
+      }
+
+    if (!surface_loads.empty())
+      {
+        FEFaceValues<dim> fv(*mapping, *fe, *face_quadrature,
+                             update_values | update_JxW_values | update_quadrature_points |
+                               update_normal_vectors);
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          for (const unsigned fi : cell->face_indices())
+            if (cell->face(fi)->at_boundary())
+              {
+                const types::boundary_id id = cell->face(fi)->boundary_id();
+                bool                     hit = false;
+                for (const auto &[sid, fn] : surface_loads)
+                  hit = hit || sid == id;
+                if (!hit)
+                  continue;
+                fv.reinit(cell, fi);
+                cell_rhs = 0;
+                for (const auto &[sid, fn] : surface_loads)
+                  if (sid == id)
+                    for (const unsigned q : fv.quadrature_point_indices())
+                      {
+                        const Vector3 t = fn(fv.quadrature_point(q), fv.normal_vector(q));
+                        for (unsigned i = 0; i < n; ++i)
+                          {
+                            const unsigned c = fe->system_to_component_index(i).first;
+                            cell_rhs(i) += t[c] * fv.shape_value(i, q) * fv.JxW(q);
+                          }
+                      }
+                cell->get_dof_indices(idx);
+                for (unsigned i = 0; i < n; ++i)
+                  f(idx[i]) += cell_rhs(i);
+              }
+      }
+    for (types::global_dof_index i = 0; i < f.size(); ++i)
+      f_out(i) = f(i);
+    f_out.compress(VectorOperation::insert);
+    return f_out;
+  }
+
+  template <int dim>
+  TrilinosVector ElasticityProblem<dim>::rigid_motion(const unsigned int mode,
+                                                      const Vector3     &reference) const
+  {
+    TrilinosVector u = make_vector(dof_handler.n_dofs());
+    std::vector<types::global_dof_index> idx(fe->n_dofs_per_cell());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        cell->get_dof_indices(idx);
+        for (unsigned i = 0; i < idx.size(); ++i)
+          {
+            const unsigned c = fe->system_to_component_index(i).first;
+            Vector3        r = to_vector3<dim>(support_points[idx[i]]);
+            for (unsigned d = 0; d < 3; ++d)
+              r[d] -= reference[d];
+            const unsigned w = wrench_component<dim>(mode);
+            double         value;
+            if (w < 3)
+              value = (c == w) ? 1.0 : 0.0;
+            else
+              {
+                Vector3 axis{{0, 0, 0}};
+                axis[w - 3] = 1.0;
+                value       = cross(axis, r)[c];
+              }
+            u(idx[i]) = value;
+          }
+      }
+    u.compress(VectorOperation::insert);
+    return u;
+  }
+
+  template <int dim>
+  unsigned int ElasticityProblem<dim>::solve_linear_system(const TrilinosVector &f,
+                                                           const TrilinosVector &dirichlet,
+                                                           TrilinosVector       &u)
+  {
+    // u = x + u_g with u_g the prescribed values on the constrained DoFs; the free part
+    // solves K_ff x_f = f_f − K_fc u_g (condensed matrix, constrained rows trivial).
+    TrilinosVector u_g = make_vector(dof_handler.n_dofs());
+    for (const auto &line : constraints.get_lines())
+      u_g(line.index) = dirichlet(line.index);
+    u_g.compress(VectorOperation::insert);
+
+    TrilinosVector rhs = make_vector(dof_handler.n_dofs());
+    stiffness_matrix.vmult(rhs, u_g);
+    rhs.sadd(-1.0, 1.0, f);
+    for (const auto &line : constraints.get_lines())
+      rhs(line.index) = 0;
+    rhs.compress(VectorOperation::insert);
+
+    TrilinosVector x = make_vector(dof_handler.n_dofs());
+    const double   rhs_norm = rhs.l2_norm();
+    unsigned int   iterations = 0;
+    if (rhs_norm > 0)
+      {
+        TimerOutput::Scope t(timer, "CG solve");
+        SolverControl control(settings.max_iterations, settings.relative_tolerance * rhs_norm);
+        SolverCG<TrilinosVector> cg(control);
+        try
+          {
+            cg.solve(condensed_matrix, x, rhs, preconditioner);
+          }
+        catch (const SolverControl::NoConvergence &e)
+          {
+            throw std::runtime_error(
+              "CG did not converge in " + std::to_string(e.last_step) +
+              " iterations (residual " + std::to_string(e.last_residual) +
+              "): the supports may leave a rigid-body motion free");
+          }
+        iterations = control.last_step();
+      }
+    constraints.set_zero(x);
+    u = x;
+    u += u_g;
+    return iterations;
+  }
+
+  template <int dim>
+  SurfaceWrench ElasticityProblem<dim>::surface_wrench(const std::string    &surface,
+                                                       const TrilinosVector &u,
+                                                       const TrilinosVector &f,
+                                                       const Vector3        &reference) const
+  {
+    TrilinosVector r = make_vector(dof_handler.n_dofs());
+    stiffness_matrix.vmult(r, u);
+    r -= f;
+    SurfaceWrench w;
+    w.reference_point = reference;
+    std::vector<types::global_dof_index> idx(fe->n_dofs_per_cell());
+    const IndexSet                      &dofs = surface_dofs(surface);
+    std::vector<bool>                    seen(dof_handler.n_dofs(), false);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        cell->get_dof_indices(idx);
+        for (unsigned i = 0; i < idx.size(); ++i)
+          if (!seen[idx[i]] && dofs.is_element(idx[i]))
+            {
+              seen[idx[i]]     = true;
+              const unsigned c = fe->system_to_component_index(i).first;
+              Vector3        force{{0, 0, 0}};
+              force[c] = r(idx[i]);
+              Vector3 arm = to_vector3<dim>(support_points[idx[i]]);
+              for (unsigned d = 0; d < 3; ++d)
+                arm[d] -= reference[d];
+              const Vector3 m = cross(arm, force);
+              w.force[c] += force[c];
+              for (unsigned d = 0; d < 3; ++d)
+                w.moment[d] += m[d];
+            }
+      }
+    return w;
+  }
+
+  template <int dim>
+  void ElasticityProblem<dim>::compute_unit_motions()
+  {
+    if (unit_motions.ready)
+      return;
+    const unsigned n_modes = n_rigid_modes(dim);
+    const unsigned n_total = n_modes * rigid_surfaces.size();
+    unit_motions.fields.clear();
+    unit_motions.wrench_matrix.reinit(n_total, n_total);
+    const TrilinosVector zero = make_vector(dof_handler.n_dofs());
+    for (unsigned s = 0; s < rigid_surfaces.size(); ++s)
+      {
+        const IndexSet &dofs = surface_dofs(rigid_surfaces[s]);
+        for (unsigned m = 0; m < n_modes; ++m)
+          {
+            const TrilinosVector motion =
+              rigid_motion(m, rigid_reference_points[rigid_surfaces[s]]);
+            TrilinosVector dirichlet = make_vector(dof_handler.n_dofs());
+            for (const auto i : dofs)
+              dirichlet(i) = motion(i);
+            dirichlet.compress(VectorOperation::insert);
+            TrilinosVector u = make_vector(dof_handler.n_dofs());
+            solve_linear_system(zero, dirichlet, u);
+            for (unsigned t = 0; t < rigid_surfaces.size(); ++t)
+              {
+                const SurfaceWrench w = surface_wrench(rigid_surfaces[t], u, zero,
+                                                       rigid_reference_points[rigid_surfaces[t]]);
+                for (unsigned k = 0; k < n_modes; ++k)
+                  unit_motions.wrench_matrix(t * n_modes + k, s * n_modes + m) =
+                    wrench_value(w, wrench_component<dim>(k));
+              }
+            unit_motions.fields.push_back(std::move(u));
+          }
+      }
+    unit_motions.ready = true;
+  }
+
+  template <int dim>
+  bool ElasticityProblem<dim>::in_load_introduction_zone(const Point<dim> &p) const
+  {
+    for (const auto &[lo, hi] : load_introduction_boxes)
+      {
+        bool inside = true;
+        for (unsigned d = 0; d < dim; ++d)
+          inside = inside && p[d] >= lo[d] && p[d] <= hi[d];
+        if (inside)
+          return true;
+      }
+    return false;
+  }
+
+  template <int dim>
+  std::pair<StressPeak, StressPeak>
+  ElasticityProblem<dim>::stress_peaks(const TrilinosVector &u) const
+  {
+    TimerOutput::Scope t(timer, "stress evaluation");
+    const Quadrature<dim> q = vertex_quadrature<dim>(triangulation.begin_active()->reference_cell());
+    FEValues<dim> fv(*mapping, *fe, q, update_gradients | update_quadrature_points);
+    const FEValuesExtractors::Vector     displacement(0);
+    std::vector<SymmetricTensor<2, dim>> strain(q.size());
+    StressPeak                           body, zone;
+    const double lambda = material.lambda(), mu = material.mu();
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        fv.reinit(cell);
+        fv[displacement].get_function_symmetric_gradients(u, strain);
+        for (unsigned k = 0; k < q.size(); ++k)
+          {
+            const double vm =
+              von_mises(cauchy_stress<dim>(strain[k], lambda, mu, settings.plane_stress));
+            StressPeak &peak = in_load_introduction_zone(fv.quadrature_point(k)) ? zone : body;
+            if (vm > peak.von_mises)
+              {
+                peak.von_mises = vm;
+                peak.location  = to_vector3<dim>(fv.quadrature_point(k));
+              }
+          }
+      }
+    return {body, zone};
+  }
+
+  template <int dim>
+  std::array<double, 6>
+  ElasticityProblem<dim>::stress_at(const typename DoFHandler<dim>::active_cell_iterator &cell,
+                                    const Point<dim> &reference_point,
+                                    const TrilinosVector &u) const
+  {
+    const Quadrature<dim> q(std::vector<Point<dim>>{reference_point}, std::vector<double>{1.0});
+    FEValues<dim>         fv(*mapping, *fe, q, update_gradients);
+    fv.reinit(cell);
+    std::vector<SymmetricTensor<2, dim>> strain(1);
+    fv[FEValuesExtractors::Vector(0)].get_function_symmetric_gradients(u, strain);
+    return cauchy_stress<dim>(strain[0], material.lambda(), material.mu(), settings.plane_stress);
+  }
+
+  template <int dim>
+  StaticSolution ElasticityProblem<dim>::solve(const LoadCase &load_case)
+  {
+    StaticSolution solution;
+    solution.load_case = load_case.name;
+
+    const TrilinosVector f = assemble_load_vector(load_case);
+
+    // Prescribed support displacements; rigid couplings held at zero in the base solution.
+    TrilinosVector dirichlet = make_vector(dof_handler.n_dofs());
+    {
+      std::vector<types::global_dof_index> idx(fe->n_dofs_per_cell());
+      for (const auto &support : supports)
+        {
+          const IndexSet &dofs = surface_dofs(support.surface);
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            {
+              cell->get_dof_indices(idx);
+              for (unsigned i = 0; i < idx.size(); ++i)
+                if (dofs.is_element(idx[i]))
+                  dirichlet(idx[i]) = support.displacement[fe->system_to_component_index(i).first];
+            }
+        }
+      dirichlet.compress(VectorOperation::insert);
+    }
+    solution.displacement = make_vector(dof_handler.n_dofs());
+    solution.cg_iterations = solve_linear_system(f, dirichlet, solution.displacement);
+
+    // Rigid couplings: superpose the unit motions a so that every coupled surface receives
+    // exactly its applied wrench, Σ_m W_m a_m = W_applied − W_0.
+    for (const auto &load : load_case.remote_loads)
+      if (load.coupling == Coupling::rigid &&
+          std::find(rigid_surfaces.begin(), rigid_surfaces.end(), load.surface) == rigid_surfaces.end())
+        throw std::logic_error("rigid remote load on '" + load.surface +
+                               "', which setup_system() was not told to couple");
+    if (!rigid_surfaces.empty())
+      {
+        compute_unit_motions();
+        const unsigned n_modes = n_rigid_modes(dim);
+        Vector<double> residual(n_modes * rigid_surfaces.size());
+        for (unsigned s = 0; s < rigid_surfaces.size(); ++s)
+          {
+            const Vector3      &c  = rigid_reference_points[rigid_surfaces[s]];
+            const SurfaceWrench w0 = surface_wrench(rigid_surfaces[s], solution.displacement, f, c);
+            SurfaceWrench       applied;
+            for (const auto &load : load_case.remote_loads)
+              if (load.coupling == Coupling::rigid && load.surface == rigid_surfaces[s])
+                {
+                  Vector3 m = load.moment;
+                  if (load.reference_point)
+                    {
+                      Vector3 arm;
+                      for (unsigned d = 0; d < 3; ++d)
+                        arm[d] = (*load.reference_point)[d] - c[d];
+                      const Vector3 extra = cross(arm, load.force);
+                      for (unsigned d = 0; d < 3; ++d)
+                        m[d] += extra[d];
+                    }
+                  for (unsigned d = 0; d < 3; ++d)
+                    {
+                      applied.force[d] += load.force[d];
+                      applied.moment[d] += m[d];
+                    }
+                }
+            for (unsigned k = 0; k < n_modes; ++k)
+              residual(s * n_modes + k) = wrench_value(applied, wrench_component<dim>(k)) -
+                                          wrench_value(w0, wrench_component<dim>(k));
+          }
+        FullMatrix<double> inverse(unit_motions.wrench_matrix.m());
+        try
+          {
+            inverse.invert(unit_motions.wrench_matrix);
+          }
+        catch (...)
+          {
+            throw std::runtime_error("the rigid couplings can move without resistance: support "
+                                     "the model so that no rigid-body motion is left free");
+          }
+        Vector<double> amplitudes(residual.size());
+        inverse.vmult(amplitudes, residual);
+        for (unsigned j = 0; j < amplitudes.size(); ++j)
+          solution.displacement.add(amplitudes(j), unit_motions.fields[j]);
+        for (unsigned s = 0; s < rigid_surfaces.size(); ++s)
+          {
+            std::array<double, 6> motion{};
+            for (unsigned k = 0; k < n_modes; ++k)
+              motion[wrench_component<dim>(k)] = amplitudes(s * n_modes + k);
+            solution.coupling_motions[rigid_surfaces[s]] = motion;
+          }
+      }
+
+    for (const auto &support : supports)
+      solution.surface_wrenches[support.surface] =
+        surface_wrench(support.surface, solution.displacement, f, surface_centroid(support.surface));
+    for (const auto &surface : rigid_surfaces)
+      solution.surface_wrenches[surface] =
+        surface_wrench(surface, solution.displacement, f, rigid_reference_points[surface]);
+
+    std::tie(solution.peak_body, solution.peak_load_introduction) =
+      stress_peaks(solution.displacement);
+    return solution;
+  }
+
+  template <int dim>
+  void ElasticityProblem<dim>::output_results(const StaticSolution        &solution,
+                                              const std::filesystem::path &vtu) const
+  {
+    TimerOutput::Scope t(timer, "output");
+    DataOut<dim>       data_out;
+    data_out.attach_dof_handler(dof_handler);
+    const std::vector<std::string> names(dim, "displacement");
+    const std::vector<DataComponentInterpretation::DataComponentInterpretation> kinds(
+      dim, DataComponentInterpretation::component_is_part_of_vector);
+    data_out.add_data_vector(solution.displacement, names, DataOut<dim>::type_dof_data, kinds);
+    StressPostprocessor<dim> stress(material.lambda(), material.mu(), settings.plane_stress);
+    data_out.add_data_vector(solution.displacement, stress);
+    data_out.build_patches(*mapping, simplex ? 1 : settings.degree);
+    const std::filesystem::path tmp = vtu.parent_path() / ("." + vtu.filename().string() + ".tmp");
+    {
+      std::ofstream out(tmp);
+      DataOutBase::VtkFlags flags;
+      flags.compression_level = DataOutBase::VtkFlags::best_speed;
+      data_out.set_flags(flags);
+      data_out.write_vtu(out);
+      if (!out)
+        throw std::runtime_error("cannot write '" + vtu.string() + "'");
+    }
+    std::filesystem::rename(tmp, vtu);
+  }
+
+  template class ElasticityProblem<2>;
+  template class ElasticityProblem<3>;
+} // namespace seiche::fe

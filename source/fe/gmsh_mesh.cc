@@ -1,0 +1,186 @@
+#include <seiche/fe/gmsh_mesh.h>
+
+#include <deal.II/grid/grid_in.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <gmsh.h>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace seiche::fe
+{
+  int PhysicalGroups::boundary_id(const std::string &name) const
+  {
+    const auto it = boundaries.find(name);
+    if (it != boundaries.end())
+      return it->second;
+    std::string known;
+    for (const auto &[n, tag] : boundaries)
+      known += (known.empty() ? "" : ", ") + ("'" + n + "'");
+    throw std::invalid_argument("the mesh has no physical boundary group '" + name +
+                                "' (it has: " + (known.empty() ? "none" : known) + ")");
+  }
+
+  namespace
+  {
+    /// The gmsh API keeps global state: one session per call, always finalised.
+    class GmshSession
+    {
+    public:
+      explicit GmshSession(const std::vector<std::string> &arguments)
+      {
+        std::vector<char *> argv;
+        for (const auto &a : arguments)
+          argv.push_back(const_cast<char *>(a.c_str()));
+        gmsh::initialize(static_cast<int>(argv.size()), argv.data(), false);
+        gmsh::option::setNumber("General.Terminal", 0);
+        gmsh::logger::start();
+      }
+      ~GmshSession()
+      {
+        gmsh::logger::stop();
+        gmsh::finalize();
+      }
+      std::string errors() const
+      {
+        std::vector<std::string> log;
+        gmsh::logger::get(log);
+        std::string out;
+        for (const auto &line : log)
+          if (line.find("Error") != std::string::npos)
+            out += "\n  " + line;
+        return out;
+      }
+    };
+
+    PhysicalGroups collect_groups(int dim)
+    {
+      PhysicalGroups                   groups;
+      std::vector<std::pair<int, int>> dim_tags;
+      gmsh::model::getPhysicalGroups(dim_tags);
+      for (const auto &[d, tag] : dim_tags)
+        {
+          std::string name;
+          gmsh::model::getPhysicalName(d, tag, name);
+          if (name.empty())
+            name = std::to_string(tag);
+          if (d == dim - 1)
+            groups.boundaries[name] = tag;
+          else if (d == dim)
+            groups.domains[name] = tag;
+        }
+      return groups;
+    }
+  } // namespace
+
+  PhysicalGroups mesh_geo_file(const std::filesystem::path &geo_file,
+                               const std::filesystem::path &msh_file, int dim,
+                               const std::map<std::string, double> &parameters)
+  {
+    if (!std::filesystem::is_regular_file(geo_file))
+      throw std::invalid_argument("geometry file '" + geo_file.string() + "' does not exist");
+
+    std::vector<std::string> arguments = {"seiche"};
+    for (const auto &[name, value] : parameters)
+      {
+        std::ostringstream v;
+        v.precision(17);
+        v << value;
+        arguments.insert(arguments.end(), {"-setnumber", name, v.str()});
+      }
+    GmshSession session(arguments);
+    try
+      {
+        gmsh::open(geo_file.string());
+        gmsh::option::setNumber("Mesh.ElementOrder", 1);
+        gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+        gmsh::model::mesh::generate(dim);
+      }
+    catch (...)
+      {
+        throw std::runtime_error("gmsh cannot mesh '" + geo_file.string() + "':" +
+                                 session.errors());
+      }
+    std::vector<std::size_t> element_tags, node_tags;
+    std::vector<int>         element_types;
+    std::vector<std::vector<std::size_t>> tags_by_type, nodes_by_type;
+    gmsh::model::mesh::getElements(element_types, tags_by_type, nodes_by_type, dim);
+    std::size_t n_elements = 0;
+    for (const auto &t : tags_by_type)
+      n_elements += t.size();
+    const std::string errors = session.errors();
+    if (n_elements == 0 || !errors.empty())
+      throw std::runtime_error("gmsh cannot mesh '" + geo_file.string() + "' in " +
+                               std::to_string(dim) + "-D" +
+                               (errors.empty() ? ": no elements were generated" : ":" + errors));
+
+    PhysicalGroups groups = collect_groups(dim);
+    if (groups.domains.empty())
+      throw std::invalid_argument("geometry file '" + geo_file.string() +
+                                  "' defines no physical group of dimension " +
+                                  std::to_string(dim) + " (the solid)");
+    gmsh::write(msh_file.string());
+    return groups;
+  }
+
+  PhysicalGroups read_physical_groups(const std::filesystem::path &msh_file, int dim)
+  {
+    if (!std::filesystem::is_regular_file(msh_file))
+      throw std::invalid_argument("mesh file '" + msh_file.string() + "' does not exist");
+    GmshSession session({"seiche"});
+    try
+      {
+        gmsh::open(msh_file.string());
+      }
+    catch (...)
+      {
+        throw std::runtime_error("gmsh cannot read '" + msh_file.string() + "':" +
+                                 session.errors());
+      }
+    return collect_groups(dim);
+  }
+
+  template <int dim>
+  void read_gmsh_mesh(const std::filesystem::path &msh_file,
+                      dealii::Triangulation<dim> &triangulation)
+  {
+    std::ifstream in(msh_file);
+    if (!in)
+      throw std::invalid_argument("mesh file '" + msh_file.string() + "' does not exist");
+    dealii::GridIn<dim> grid_in;
+    grid_in.attach_triangulation(triangulation);
+    try
+      {
+        grid_in.read_msh(in);
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        throw std::runtime_error("cannot read mesh '" + msh_file.string() +
+                                 "' (deal.II reads first-order msh 2.2/4.1 only):\n" +
+                                 std::string(e.what()));
+      }
+    if (triangulation.n_active_cells() == 0)
+      throw std::runtime_error("mesh '" + msh_file.string() + "' has no cells of dimension " +
+                               std::to_string(dim));
+
+    // A degenerate (flat or inverted) cell would make the stiffness matrix singular or
+    // indefinite; reject it with its position.
+    const double h_ref = dealii::GridTools::maximal_cell_diameter(triangulation);
+    for (const auto &cell : triangulation.active_cell_iterators())
+      if (!(cell->measure() > 1e-12 * std::pow(h_ref, dim)))
+        {
+          std::ostringstream where;
+          where << cell->center();
+          throw std::runtime_error("mesh '" + msh_file.string() +
+                                   "' has a degenerate cell (volume " +
+                                   std::to_string(cell->measure()) + ") near (" + where.str() +
+                                   ")");
+        }
+  }
+
+  template void read_gmsh_mesh<2>(const std::filesystem::path &, dealii::Triangulation<2> &);
+  template void read_gmsh_mesh<3>(const std::filesystem::path &, dealii::Triangulation<3> &);
+} // namespace seiche::fe
