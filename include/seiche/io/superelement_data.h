@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include <map>
 #include <string>
 
 namespace seiche::io
@@ -39,6 +40,31 @@ namespace seiche::io
 
     std::string coupling;    ///< "rigid" or "averaging"
     std::string input_hash;  ///< hash of the inputs (mesh, material, k, coupling)
+
+    /// The inputs that made the superelement, as text (name → value), hashed into input_hash.
+    std::map<std::string, std::string> parameters;
+
+    /// Floating frame attached to the bottom interface node (validation.md §5): its six
+    /// constraint modes become the frame's rigid motion, the flexible coordinates are
+    /// q_f = q[6..] (top interface + modes). Both matrices come from M̂ and the analytic
+    /// rigid vectors of the reduced coordinates, in the cell frame, about the bottom node:
+    /// the 6 × 6 rigid-body mass matrix [m I, −m [c]×; m [c]×, J] (first moment m c and second
+    /// moment J) and the 6 × (6 + k) mode–rigid coupling Rᵀ M̂(:, 6..).
+    Eigen::Matrix<double, 6, 6> rigid_mass_matrix = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::MatrixXd             rigid_flexible_coupling;
+
+    /// Orthonormalised variant (as commercial MFBD codes use): columns X of the free reduced
+    /// eigenproblem K̂ X = M̂ X Ω², rigid vectors removed, Xᵀ M̂ X = I; (12 + k) × (6 + k).
+    Eigen::MatrixXd orthonormal_basis;
+    Eigen::VectorXd orthonormal_frequencies_Hz;
+
+    /// Full field at the mesh vertices, read only on request (it is large): positions
+    /// (n × 3), cells as vertex indices (one row per cell), displacement modes (3 n × (12 + k),
+    /// row 3 v + d) and vertex-averaged stress modes (6 n × (12 + k), row 6 v + Voigt index).
+    Eigen::MatrixXd                                                   field_points;
+    Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> field_cells;
+    Eigen::MatrixXd                                                   field_displacement_modes;
+    Eigen::MatrixXd                                                   field_stress_modes;
 
     unsigned n_modes() const { return static_cast<unsigned>(mass.rows()) - 12; }
   };
