@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <sstream>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -24,6 +25,11 @@ namespace seiche::reduction
     Eigen::Map<Eigen::VectorXd> view(Vector &v)
     {
       return {v.begin(), static_cast<Eigen::Index>(v.size())};
+    }
+
+    double row_sum_norm(const SparseMatrix &A)
+    {
+      return (A.cwiseAbs() * Eigen::VectorXd::Ones(A.cols())).maxCoeff();
     }
 
     /// y = A x for ARPACK's reverse communication.
@@ -88,10 +94,18 @@ namespace seiche::reduction
         const InverseOperator<decltype(factorisation)> inverse{factorisation};
         arpack.solve(K, M, inverse, values, vectors, n);
         for (unsigned int j = 0; j < n; ++j)
-          {
-            lambda[j] = values[j].real();
-            x.col(j)  = view(vectors[j]);
-          }
+          x.col(j) = view(vectors[j]);
+        // 9.4's ArpackSolver returns the Lanczos-basis Ritz vectors, not the purified ones
+        // dseupd writes into Z (its shift-invert purification step), so their residuals in
+        // K x − λ M x stay near 1e-6. One step of block inverse iteration followed by
+        // Rayleigh–Ritz is that purification: X ← (K − σ M)⁻¹ M X, then the projected problem.
+        const Eigen::MatrixXd Y  = factorisation.solve(mass * x);
+        const Eigen::MatrixXd KY = Y.transpose() * (stiffness * Y);
+        const Eigen::MatrixXd MY = Y.transpose() * (mass * Y);
+        Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ritz(
+          0.5 * (KY + KY.transpose()), 0.5 * (MY + MY.transpose()));
+        lambda = ritz.eigenvalues();
+        x      = Y * ritz.eigenvectors();
       }
     else
       {
@@ -109,6 +123,8 @@ namespace seiche::reduction
     std::sort(order.begin(), order.end(),
               [&](unsigned int a, unsigned int b) { return lambda[a] < lambda[b]; });
     EigenPairs pairs{Eigen::VectorXd(n), Eigen::MatrixXd(size, n)};
+    double     max_residual = 0;
+    const double norm_K = row_sum_norm(stiffness), norm_M = row_sum_norm(mass);
     for (unsigned int j = 0; j < n; ++j)
       {
         Eigen::VectorXd v = x.col(order[j]);
@@ -119,17 +135,18 @@ namespace seiche::reduction
                                    " has no mass (the eigensolver did not converge)");
         v /= std::sqrt(m);
         const Eigen::VectorXd Kv = stiffness * v, Mv = mass * v;
-        // Relative to the scale of the shifted operator, so that rigid-body modes (λ ≈ 0,
-        // K v ≈ 0) are judged too.
-        const double residual =
-          (Kv - l * Mv).norm() / (Kv.norm() + (std::abs(l) + std::abs(sigma)) * Mv.norm());
-        if (!(residual < 1e-6))
+        // Backward error: relative to ‖K‖ + |λ| ‖M‖ (max row sums), since round-off in K v
+        // alone is of order ε ‖K‖ ‖v‖, far above ε ‖K v‖ for the low modes.
+        const double residual = (Kv - l * Mv).norm() / ((norm_K + std::abs(l) * norm_M) * v.norm());
+        if (!(residual < 1e-10))
           throw std::runtime_error("eigenproblem: eigenpair " + std::to_string(j) +
                                    " did not converge (relative residual " +
-                                   std::to_string(residual) + ")");
+                                   (std::ostringstream() << residual).str() + ")");
+        max_residual = std::max(max_residual, residual);
         pairs.eigenvalues[j]     = l;
         pairs.eigenvectors.col(j) = v;
       }
+    pairs.max_relative_residual = max_residual;
     return pairs;
   }
 

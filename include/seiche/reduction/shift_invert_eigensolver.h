@@ -26,6 +26,8 @@ namespace seiche::reduction
   {
     Eigen::VectorXd eigenvalues;  ///< λ = ω², ascending
     Eigen::MatrixXd eigenvectors; ///< columns, mass-normalised (xᵀ M x = 1)
+    /// Backward error max_j ‖K x_j − λ_j M x_j‖ / ((‖K‖ + |λ_j| ‖M‖) ‖x_j‖), checked < 1e-10
+    double max_relative_residual = 0;
   };
 
   class ShiftInvertEigensolver
