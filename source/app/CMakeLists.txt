@@ -1,6 +1,7 @@
 # The executable: the driver, the scene registry and one file per scene.
 add_library(seiche_app STATIC
   parameter_file.cc
+  parameter_parsing.cc
   scene_registry.cc
   scenes/load_cell_static_scene.cc)
 target_include_directories(seiche_app PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -1,6 +1,7 @@
 add_library(seiche_io STATIC
   atomic_file.cc
   csv_writer.cc
+  markdown_report.cc
   output_directory.cc
   point_cloud_vtu.cc
   progress_display.cc

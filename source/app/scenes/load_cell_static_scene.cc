@@ -1,0 +1,702 @@
+// Scene "load-cell static": the S-beam load cell (or any gmsh mesh with physical groups)
+// under a set of static load cases, solved on a mesh-convergence series, with a yield-margin
+// report. The verdict uses the body's peak von Mises stress (outside the zones next to
+// idealised load introductions, whose stress does not converge) raised by the change of the
+// peak between the two finest meshes, so that the discretisation error is on the safe side.
+#include <seiche/app/parameter_parsing.h>
+#include <seiche/app/scene.h>
+#include <seiche/app/scenes.h>
+#include <seiche/fe/elasticity_problem.h>
+#include <seiche/fe/gmsh_mesh.h>
+#include <seiche/io/atomic_file.h>
+#include <seiche/io/markdown_report.h>
+#include <seiche/io/summary_json.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/multithread_info.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <stdexcept>
+
+namespace seiche::app
+{
+  namespace
+  {
+    using seiche::io::format_number;
+    constexpr unsigned int max_load_cases = 8;
+
+    struct LoadCaseSettings
+    {
+      fe::LoadCase load_case;
+      double       required_safety_factor = 0; ///< 0: the global one
+    };
+
+    struct Config
+    {
+      std::filesystem::path         mesh_file;
+      unsigned int                  dimension = 3;
+      std::map<std::string, double> geometry_parameters;
+      double                        mesh_size = 0;
+      std::vector<double>           mesh_size_factors;
+      fe::IsotropicElasticMaterial  material;
+      fe::ElasticityProblem<3>::Settings fe_settings;
+      std::vector<fe::Support>      supports;
+      std::vector<LoadCaseSettings> load_cases;
+      double                        required_safety_factor = 1.5;
+      std::string                   safety_rule;
+      bool                          write_vtu = true;
+    };
+
+    /// Results of one load case on one mesh.
+    struct CaseResult
+    {
+      fe::StaticSolution solution;
+      double             applied_force_norm = 0;
+      double             equilibrium_error  = 0; ///< |Σ reactions + applied| / |applied|
+    };
+
+    struct LevelResult
+    {
+      double                  mesh_size = 0;
+      unsigned int            n_cells = 0;
+      dealii::types::global_dof_index n_dofs = 0;
+      std::vector<CaseResult> cases;
+      std::map<std::string, double> seconds;
+    };
+
+    class LoadCellStaticScene : public Scene
+    {
+    public:
+      void declare_parameters(dealii::ParameterHandler &prm) const override;
+      void parse_parameters(dealii::ParameterHandler &prm, const RunContext &context) override;
+      void run(const RunContext &context) override;
+
+    private:
+      template <int dim>
+      LevelResult solve_level(const RunContext &context, unsigned int level, bool write_output);
+      void        write_report(const RunContext &context, const std::vector<LevelResult> &levels,
+                               double wall_time) const;
+      Config config;
+    };
+
+    void LoadCellStaticScene::declare_parameters(dealii::ParameterHandler &prm) const
+    {
+      using dealii::Patterns::Anything;
+      using dealii::Patterns::Bool;
+      using dealii::Patterns::Double;
+      using dealii::Patterns::Integer;
+      using dealii::Patterns::Selection;
+      prm.enter_subsection("Mesh");
+      prm.declare_entry("Mesh file", "../meshes/s_beam_loadcell.geo", Anything(),
+                        "A gmsh .geo (meshed by Seiche through gmsh, first-order elements) or a "
+                        "first-order .msh; relative to this file's folder.");
+      prm.declare_entry("Dimension", "3", Integer(2, 3), "2 (plane) or 3.");
+      prm.declare_entry("Geometry parameters", "", Anything(),
+                        "Overrides of the .geo's parameters, 'name = value' separated by ','; "
+                        "e.g. 'slot_height = 0.004, fillet_radius = 0.002'.");
+      prm.declare_entry("Mesh size", "0.002", Double(0),
+                        "Bulk element size (m), passed to the .geo as mesh_size (its local "
+                        "sizes scale with it). Ignored for a .msh.");
+      prm.declare_entry("Mesh size factors", "2, 1.4142, 1", Anything(),
+                        "Mesh-convergence series: factors on Mesh size, coarse to fine. The "
+                        "report uses the last (finest) and the change from the one before as "
+                        "its uncertainty band. A single factor gives no band.");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Finite elements");
+      prm.declare_entry("Degree", "2", Integer(1, 3),
+                        "Polynomial degree. Linear tetrahedra lock in bending: use 2 for stress.");
+      prm.declare_entry("Plane stress", "false", Bool(), "2-D only: plane stress (else plane strain).");
+      prm.declare_entry("Solver tolerance", "1e-10", Double(0, 1e-2),
+                        "Relative residual of the AMG-preconditioned CG solver.");
+      prm.declare_entry("Load introduction distance", "0.002", Double(0),
+                        "Points closer than this (m) to a clamped or rigidly coupled surface "
+                        "form its load-introduction zone: its stress is reported apart and does "
+                        "not enter the verdict.");
+      prm.declare_entry("Write VTU", "true", Bool(), "Write the finest mesh's fields (VTU/PVD).");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Material");
+      prm.declare_entry("Name", "304 stainless steel", Anything(), "");
+      prm.declare_entry("Young's modulus", "198.5e9", Double(), "E (Pa).");
+      prm.declare_entry("Poisson's ratio", "0.294", Double(), "ν (−1 < ν < 0.5).");
+      prm.declare_entry("Density", "7900", Double(), "ρ (kg/m³).");
+      prm.declare_entry("Yield strength", "215e6", Double(), "Pa.");
+      prm.declare_entry("Ultimate strength", "505e6", Double(), "Pa.");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Supports");
+      prm.declare_entry("Clamped surfaces", "bottom_load", Anything(),
+                        "Physical groups held fixed, separated by ','.");
+      prm.declare_entry("Prescribed displacements", "", Anything(),
+                        "'surface: ux, uy, uz' items separated by ';' (m); write 'free' for a "
+                        "component left free, e.g. 'symmetry_x: 0, free, free'.");
+      prm.leave_subsection();
+
+      for (unsigned int i = 1; i <= max_load_cases; ++i)
+        {
+          prm.enter_subsection("Load case " + std::to_string(i));
+          prm.declare_entry("Name", "", Anything(), "Empty: this load case is not used.");
+          prm.declare_entry("Remote load surface", "", Anything(),
+                            "Physical group receiving a remote force and moment.");
+          prm.declare_entry("Remote force", "0, 0, 0", Anything(), "N, world axes.");
+          prm.declare_entry("Remote moment", "0, 0, 0", Anything(), "N m, about the reference point.");
+          prm.declare_entry("Remote coupling", "rigid", Selection("rigid|averaging"),
+                            "rigid: the surface moves rigidly (RBE2); averaging: statically "
+                            "equivalent distributed traction (RBE3).");
+          prm.declare_entry("Remote reference point", "", Anything(),
+                            "x, y, z (m); empty: the surface's centroid.");
+          prm.declare_entry("Tractions", "", Anything(), "'surface: tx, ty, tz' items separated by ';' (Pa).");
+          prm.declare_entry("Pressures", "", Anything(),
+                            "'surface: p' items separated by ';' (Pa, positive pushes inwards).");
+          prm.declare_entry("Gravity", "0, 0, 0", Anything(), "Body-force acceleration (m/s²).");
+          prm.declare_entry("Required safety factor", "0", Double(0),
+                            "On yield for this case; 0: the global Required safety factor.");
+          prm.leave_subsection();
+        }
+
+      prm.enter_subsection("Safety");
+      prm.declare_entry("Required safety factor", "1.5", Double(0),
+                        "Minimum yield strength / peak von Mises stress.");
+      prm.declare_entry("Rule", "", Anything(), "The rule or standard the required factor comes from.");
+      prm.leave_subsection();
+    }
+
+    void LoadCellStaticScene::parse_parameters(dealii::ParameterHandler &prm,
+                                               const RunContext         &context)
+    {
+      prm.enter_subsection("Mesh");
+      config.mesh_file = context.resolve(prm.get("Mesh file"));
+      if (!std::filesystem::is_regular_file(config.mesh_file))
+        throw std::invalid_argument("Mesh/Mesh file: '" + config.mesh_file.string() +
+                                    "' does not exist");
+      const auto ext = config.mesh_file.extension().string();
+      if (ext != ".geo" && ext != ".msh")
+        throw std::invalid_argument("Mesh/Mesh file: expected a .geo or .msh file, got '" +
+                                    config.mesh_file.string() + "'");
+      config.dimension = prm.get_integer("Dimension");
+      for (const auto &item : split(prm.get("Geometry parameters"), ','))
+        if (!item.empty())
+          {
+            const auto eq = item.find('=');
+            if (eq == std::string::npos)
+              throw std::invalid_argument("Mesh/Geometry parameters: expected 'name = value', got '" + item + "'");
+            config.geometry_parameters[trim(item.substr(0, eq))] =
+              parse_numbers(item.substr(eq + 1), "Mesh/Geometry parameters", 1, 1)[0];
+          }
+      config.mesh_size = prm.get_double("Mesh size");
+      if (!(config.mesh_size > 0))
+        throw std::invalid_argument("Mesh/Mesh size must be positive");
+      config.mesh_size_factors = parse_numbers(prm.get("Mesh size factors"), "Mesh/Mesh size factors", 1, 8);
+      for (const double f : config.mesh_size_factors)
+        if (!(f > 0))
+          throw std::invalid_argument("Mesh/Mesh size factors must be positive");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Finite elements");
+      config.fe_settings.degree                     = prm.get_integer("Degree");
+      config.fe_settings.plane_stress               = prm.get_bool("Plane stress");
+      config.fe_settings.relative_tolerance         = prm.get_double("Solver tolerance");
+      config.fe_settings.load_introduction_distance = prm.get_double("Load introduction distance");
+      config.write_vtu                              = prm.get_bool("Write VTU");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Material");
+      config.material.name              = prm.get("Name");
+      config.material.youngs_modulus    = prm.get_double("Young's modulus");
+      config.material.poissons_ratio    = prm.get_double("Poisson's ratio");
+      config.material.density           = prm.get_double("Density");
+      config.material.yield_strength    = prm.get_double("Yield strength");
+      config.material.ultimate_strength = prm.get_double("Ultimate strength");
+      prm.leave_subsection();
+      try
+        {
+          config.material.check();
+        }
+      catch (const std::invalid_argument &e)
+        {
+          throw std::invalid_argument(std::string("subsection Material: ") + e.what());
+        }
+
+      prm.enter_subsection("Supports");
+      for (const auto &name : split(prm.get("Clamped surfaces"), ','))
+        if (!name.empty())
+          config.supports.push_back(fe::Support{name, {{true, true, true}}, {{0, 0, 0}}});
+      for (const auto &[name, values] :
+           parse_named_lists(prm.get("Prescribed displacements"), "Supports/Prescribed displacements"))
+        {
+          if (values.size() != config.dimension)
+            throw std::invalid_argument("Supports/Prescribed displacements: surface '" + name +
+                                        "' needs " + std::to_string(config.dimension) + " components");
+          fe::Support s{name, {{false, false, false}}, {{0, 0, 0}}};
+          for (unsigned d = 0; d < values.size(); ++d)
+            if (values[d] != "free")
+              {
+                s.components[d]   = true;
+                s.displacement[d] = parse_numbers(values[d], "Supports/Prescribed displacements", 1, 1)[0];
+              }
+          if (config.dimension == 2)
+            s.components[2] = true;
+          config.supports.push_back(s);
+        }
+      prm.leave_subsection();
+
+      for (unsigned int i = 1; i <= max_load_cases; ++i)
+        {
+          const std::string section = "Load case " + std::to_string(i);
+          prm.enter_subsection(section);
+          LoadCaseSettings lc;
+          lc.load_case.name = prm.get("Name");
+          if (!lc.load_case.name.empty())
+            {
+              const std::string surface = trim(prm.get("Remote load surface"));
+              if (!surface.empty())
+                {
+                  fe::RemoteLoad load;
+                  load.surface  = surface;
+                  load.force    = parse_vector3(prm.get("Remote force"), section + "/Remote force");
+                  load.moment   = parse_vector3(prm.get("Remote moment"), section + "/Remote moment");
+                  load.coupling = prm.get("Remote coupling") == "rigid" ? fe::Coupling::rigid
+                                                                        : fe::Coupling::averaging;
+                  if (!trim(prm.get("Remote reference point")).empty())
+                    load.reference_point =
+                      parse_vector3(prm.get("Remote reference point"), section + "/Remote reference point");
+                  lc.load_case.remote_loads.push_back(load);
+                }
+              for (const auto &[name, values] : parse_named_lists(prm.get("Tractions"), section + "/Tractions"))
+                {
+                  std::string joined;
+                  for (const auto &v : values)
+                    joined += (joined.empty() ? "" : ",") + v;
+                  lc.load_case.tractions.emplace_back(name, parse_vector3(joined, section + "/Tractions"));
+                }
+              for (const auto &[name, values] : parse_named_lists(prm.get("Pressures"), section + "/Pressures"))
+                {
+                  if (values.size() != 1)
+                    throw std::invalid_argument(section + "/Pressures: surface '" + name +
+                                                "' needs one value (Pa)");
+                  lc.load_case.pressures.emplace_back(name, parse_numbers(values[0], section + "/Pressures", 1, 1)[0]);
+                }
+              lc.load_case.gravity       = parse_vector3(prm.get("Gravity"), section + "/Gravity");
+              lc.required_safety_factor  = prm.get_double("Required safety factor");
+              const bool has_load = !lc.load_case.remote_loads.empty() || !lc.load_case.tractions.empty() ||
+                                    !lc.load_case.pressures.empty() ||
+                                    std::abs(lc.load_case.gravity[0]) + std::abs(lc.load_case.gravity[1]) +
+                                        std::abs(lc.load_case.gravity[2]) > 0;
+              if (!has_load)
+                throw std::invalid_argument(section + " ('" + lc.load_case.name +
+                                            "') applies no load: give a remote load, traction, "
+                                            "pressure or gravity");
+              config.load_cases.push_back(lc);
+            }
+          prm.leave_subsection();
+        }
+      if (config.load_cases.empty())
+        throw std::invalid_argument("no load case: give at least 'Load case 1/Name'");
+
+      prm.enter_subsection("Safety");
+      config.required_safety_factor = prm.get_double("Required safety factor");
+      config.safety_rule            = prm.get("Rule");
+      prm.leave_subsection();
+      if (!(config.required_safety_factor > 0))
+        throw std::invalid_argument("Safety/Required safety factor must be positive");
+
+      // Check the physical groups now, before any solve: mesh the coarsest level's geometry
+      // only to read its groups (cheap for a .msh; for a .geo the names are in the file).
+      fe::PhysicalGroups groups;
+      if (config.mesh_file.extension() == ".msh")
+        groups = fe::read_physical_groups(config.mesh_file, config.dimension);
+      else
+        {
+          const auto tmp = std::filesystem::temp_directory_path() /
+                           ("seiche_check_" + std::to_string(::getpid()) + ".msh");
+          auto params         = config.geometry_parameters;
+          params["mesh_size"] = config.mesh_size * 4 * config.mesh_size_factors.front();
+          groups              = fe::mesh_geo_file(config.mesh_file, tmp, config.dimension, params);
+          std::filesystem::remove(tmp);
+        }
+      auto check = [&](const std::string &surface, const std::string &where) {
+        try
+          {
+            groups.boundary_id(surface);
+          }
+        catch (const std::invalid_argument &e)
+          {
+            throw std::invalid_argument(where + ": " + e.what() + " in '" + config.mesh_file.string() + "'");
+          }
+      };
+      for (const auto &s : config.supports)
+        check(s.surface, "Supports");
+      for (const auto &lc : config.load_cases)
+        {
+          for (const auto &l : lc.load_case.remote_loads)
+            check(l.surface, "load case '" + lc.load_case.name + "'/Remote load surface");
+          for (const auto &t : lc.load_case.tractions)
+            check(t.first, "load case '" + lc.load_case.name + "'/Tractions");
+          for (const auto &p : lc.load_case.pressures)
+            check(p.first, "load case '" + lc.load_case.name + "'/Pressures");
+        }
+    }
+
+    template <int dim>
+    LevelResult LoadCellStaticScene::solve_level(const RunContext &context, unsigned int level,
+                                                 bool write_output)
+    {
+      LevelResult result;
+      result.mesh_size = config.mesh_size * config.mesh_size_factors[level];
+
+      std::filesystem::path msh = config.mesh_file;
+      fe::PhysicalGroups    groups;
+      const auto            t0 = std::chrono::steady_clock::now();
+      if (config.mesh_file.extension() == ".geo")
+        {
+          msh                 = context.output_directory / ("mesh_level_" + std::to_string(level) + ".msh");
+          auto params         = config.geometry_parameters;
+          params["mesh_size"] = result.mesh_size;
+          groups              = fe::mesh_geo_file(config.mesh_file, msh, dim, params);
+        }
+      else
+        groups = fe::read_physical_groups(msh, dim);
+      dealii::Triangulation<dim> triangulation;
+      fe::read_gmsh_mesh<dim>(msh, triangulation);
+      result.seconds["meshing"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      result.n_cells = triangulation.n_active_cells();
+
+      typename fe::ElasticityProblem<dim>::Settings settings;
+      settings.degree                     = config.fe_settings.degree;
+      settings.plane_stress               = config.fe_settings.plane_stress;
+      settings.relative_tolerance         = config.fe_settings.relative_tolerance;
+      settings.load_introduction_distance = config.fe_settings.load_introduction_distance;
+      fe::ElasticityProblem<dim> problem(triangulation, groups, config.material, settings);
+
+      std::vector<std::string> rigid;
+      for (const auto &lc : config.load_cases)
+        for (const auto &l : lc.load_case.remote_loads)
+          if (l.coupling == fe::Coupling::rigid &&
+              std::find(rigid.begin(), rigid.end(), l.surface) == rigid.end())
+            rigid.push_back(l.surface);
+      problem.setup_system(config.supports, rigid);
+      result.n_dofs = problem.get_dof_handler().n_dofs();
+      std::cout << "  mesh level " << level << ": size " << result.mesh_size << " m, "
+                << result.n_cells << " cells, " << result.n_dofs << " DoFs" << std::endl;
+      problem.assemble_system();
+
+      std::vector<std::pair<double, std::string>> pvd;
+      for (unsigned c = 0; c < config.load_cases.size(); ++c)
+        {
+          const auto &lc = config.load_cases[c].load_case;
+          CaseResult  r;
+          r.solution = problem.solve(lc);
+
+          // Equilibrium: the support reactions must balance every applied force. Pressure
+          // and gravity resultants are not summed here; for such cases the check is n/a.
+          fe::Vector3 applied{{0, 0, 0}}, reaction{{0, 0, 0}};
+          for (const auto &l : lc.remote_loads)
+            for (unsigned d = 0; d < 3; ++d)
+              applied[d] += l.force[d];
+          for (const auto &[surface, t] : lc.tractions)
+            {
+              const double area = problem.surface_area(surface);
+              for (unsigned d = 0; d < 3; ++d)
+                applied[d] += t[d] * area;
+            }
+          for (const auto &s : config.supports)
+            for (unsigned d = 0; d < 3; ++d)
+              reaction[d] += r.solution.surface_wrenches.at(s.surface).force[d];
+          double residual = 0, applied_norm = 0;
+          for (unsigned d = 0; d < dim; ++d)
+            {
+              residual += std::pow(reaction[d] + applied[d], 2);
+              applied_norm += std::pow(applied[d], 2);
+            }
+          const bool has_other_loads = !lc.pressures.empty() ||
+                                       std::abs(lc.gravity[0]) + std::abs(lc.gravity[1]) + std::abs(lc.gravity[2]) > 0;
+          r.applied_force_norm = std::sqrt(applied_norm);
+          r.equilibrium_error  = (!has_other_loads && applied_norm > 0)
+                                   ? std::sqrt(residual / applied_norm)
+                                   : std::nan("");
+          std::cout << "    load case '" << lc.name << "': peak von Mises "
+                    << r.solution.peak_body.von_mises / 1e6 << " MPa (body), "
+                    << r.solution.peak_load_introduction.von_mises / 1e6
+                    << " MPa (load introduction), " << r.solution.cg_iterations
+                    << " CG iterations" << std::endl;
+          if (write_output)
+            {
+              const std::string name = "loadcase_" + std::to_string(c + 1) + ".vtu";
+              problem.output_results(r.solution, context.output_directory / name);
+              pvd.emplace_back(c + 1, name);
+            }
+          result.cases.push_back(std::move(r));
+        }
+      if (write_output)
+        {
+          io::AtomicOutputFile out(context.output_directory / "loadcases.pvd");
+          dealii::DataOutBase::write_pvd_record(out.stream(), pvd);
+          out.commit();
+        }
+      for (const auto &[name, seconds] :
+           problem.get_timer().get_summary_data(dealii::TimerOutput::total_wall_time))
+        result.seconds[name] = seconds;
+      return result;
+    }
+
+    void LoadCellStaticScene::run(const RunContext &context)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      std::vector<LevelResult> levels;
+      for (unsigned level = 0; level < config.mesh_size_factors.size(); ++level)
+        {
+          const bool finest = level + 1 == config.mesh_size_factors.size();
+          if (config.dimension == 2)
+            levels.push_back(solve_level<2>(context, level, finest && config.write_vtu));
+          else
+            levels.push_back(solve_level<3>(context, level, finest && config.write_vtu));
+        }
+      const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      write_report(context, levels, wall);
+    }
+
+    void LoadCellStaticScene::write_report(const RunContext               &context,
+                                           const std::vector<LevelResult> &levels,
+                                           const double                    wall_time) const
+    {
+      const LevelResult &finest   = levels.back();
+      const double       yield    = config.material.yield_strength;
+      const double       ultimate = config.material.ultimate_strength;
+
+      nlohmann::json cases = nlohmann::json::array();
+      double         governing_ratio = -1; // worst σ_upper · required / yield
+      unsigned       governing       = 0;
+      bool           all_pass        = true;
+      std::vector<double> bands(config.load_cases.size(), 0.0);
+      for (unsigned c = 0; c < config.load_cases.size(); ++c)
+        {
+          const double peak = finest.cases[c].solution.peak_body.von_mises;
+          if (levels.size() > 1)
+            {
+              const double previous = levels[levels.size() - 2].cases[c].solution.peak_body.von_mises;
+              bands[c]              = std::abs(peak - previous) / peak;
+            }
+          const double required = config.load_cases[c].required_safety_factor > 0
+                                    ? config.load_cases[c].required_safety_factor
+                                    : config.required_safety_factor;
+          const double upper    = peak * (1 + bands[c]);
+          const bool   pass     = yield / upper >= required;
+          all_pass              = all_pass && pass;
+          if (upper * required / yield > governing_ratio)
+            {
+              governing_ratio = upper * required / yield;
+              governing       = c;
+            }
+          nlohmann::json series = nlohmann::json::array();
+          for (const auto &l : levels)
+            series.push_back({{"mesh_size_m", l.mesh_size},
+                              {"n_dofs", l.n_dofs},
+                              {"max_von_mises_Pa", l.cases[c].solution.peak_body.von_mises},
+                              {"load_introduction_peak_Pa",
+                               l.cases[c].solution.peak_load_introduction.von_mises},
+                              {"cg_iterations", l.cases[c].solution.cg_iterations}});
+          nlohmann::json reactions = nlohmann::json::object();
+          for (const auto &[surface, w] : finest.cases[c].solution.surface_wrenches)
+            reactions[surface] = {{"force_N", w.force}, {"moment_Nm", w.moment},
+                                  {"reference_point_m", w.reference_point}};
+          cases.push_back({{"name", config.load_cases[c].load_case.name},
+                           {"max_von_mises_Pa", peak},
+                           {"max_von_mises_location_m", finest.cases[c].solution.peak_body.location},
+                           {"load_introduction_peak_Pa",
+                            finest.cases[c].solution.peak_load_introduction.von_mises},
+                           {"load_introduction_peak_location_m",
+                            finest.cases[c].solution.peak_load_introduction.location},
+                           {"utilization", peak / yield},
+                           {"utilization_ultimate", peak / ultimate},
+                           {"safety_factor", yield / peak},
+                           {"required_safety_factor", required},
+                           {"convergence_band", bands[c]},
+                           {"verdict", pass ? "pass" : "fail"},
+                           {"equilibrium_error", std::isnan(finest.cases[c].equilibrium_error)
+                                                   ? nlohmann::json(nullptr)
+                                                   : nlohmann::json(finest.cases[c].equilibrium_error)},
+                           {"surface_wrenches", reactions},
+                           {"mesh_convergence", series}});
+        }
+
+      const auto  &g        = finest.cases[governing].solution;
+      const double required = cases[governing]["required_safety_factor"];
+      nlohmann::json summary = {
+        {"scene", "load-cell static"},
+        {"governing_load_case", config.load_cases[governing].load_case.name},
+        {"max_von_mises_Pa", g.peak_body.von_mises},
+        {"max_von_mises_location_m", g.peak_body.location},
+        {"load_introduction_peak_Pa", g.peak_load_introduction.von_mises},
+        {"yield_strength_Pa", yield},
+        {"ultimate_strength_Pa", ultimate},
+        {"utilization", g.peak_body.von_mises / yield},
+        {"utilization_ultimate", g.peak_body.von_mises / ultimate},
+        {"safety_factor", yield / g.peak_body.von_mises},
+        {"required_safety_factor", required},
+        {"safety_rule", config.safety_rule},
+        {"convergence_band", bands[governing]},
+        {"verdict", all_pass ? "pass" : "fail"},
+        {"n_dofs", finest.n_dofs},
+        {"finite_element_degree", config.fe_settings.degree},
+        {"load_cases", cases},
+        {"timing_s", finest.seconds},
+        {"wall_time_s", wall_time}};
+      io::write_json(context.output_directory / "summary.json", summary);
+
+      // report.md
+      io::MarkdownReport report;
+      report.heading(1, "Load-cell static safety report");
+      report.paragraph(std::string("**Verdict: ") + (all_pass ? "PASS" : "FAIL") +
+                       "** — every load case must keep yield strength / (peak von Mises × (1 + "
+                       "mesh band)) at or above its required safety factor. Governing case: '" +
+                       config.load_cases[governing].load_case.name + "', safety factor " +
+                       format_number(yield / g.peak_body.von_mises, 3) + " (" +
+                       format_number(yield / (g.peak_body.von_mises * (1 + bands[governing])), 3) +
+                       " with the band) against " + format_number(required, 3) + " required.");
+      report.heading(2, "Model");
+      report.bullet("Mesh: `" + config.mesh_file.string() + "`, " + std::to_string(config.dimension) +
+                    "-D, finest level " + format_number(finest.mesh_size) + " m bulk size, " +
+                    std::to_string(finest.n_cells) + " cells, " + std::to_string(finest.n_dofs) + " DoFs");
+      std::string geometry;
+      for (const auto &[k, v] : config.geometry_parameters)
+        geometry += (geometry.empty() ? "" : ", ") + k + " = " + format_number(v);
+      if (!geometry.empty())
+        report.bullet("Geometry parameters: " + geometry);
+      report.bullet("Elements: degree " + std::to_string(config.fe_settings.degree) +
+                    " Lagrange (tetrahedra: FE_SimplexP; hexahedra: FE_Q), linear elasticity, small strain");
+      report.bullet("Material: " + config.material.name + ", E = " +
+                    format_number(config.material.youngs_modulus / 1e9) + " GPa, ν = " +
+                    format_number(config.material.poissons_ratio) + ", ρ = " +
+                    format_number(config.material.density) + " kg/m³, yield " +
+                    format_number(yield / 1e6) + " MPa, ultimate " + format_number(ultimate / 1e6) + " MPa");
+      std::string supports;
+      for (const auto &s : config.supports)
+        supports += (supports.empty() ? "" : ", ") + ("`" + s.surface + "`") + (s.is_clamp() ? " clamped" : " prescribed");
+      report.bullet("Supports: " + supports);
+      report.bullet("Required safety factor on yield: " + format_number(config.required_safety_factor) +
+                    (config.safety_rule.empty() ? "" : " (" + config.safety_rule + ")"));
+      report.paragraph("");
+
+      report.heading(2, "Load cases and results (finest mesh)");
+      std::vector<std::vector<std::string>> rows;
+      for (unsigned c = 0; c < config.load_cases.size(); ++c)
+        {
+          const auto &lc = config.load_cases[c].load_case;
+          std::string loads;
+          for (const auto &l : lc.remote_loads)
+            loads += "F = (" + format_number(l.force[0]) + ", " + format_number(l.force[1]) + ", " +
+                     format_number(l.force[2]) + ") N on `" + l.surface + "` (" +
+                     (l.coupling == fe::Coupling::rigid ? "rigid" : "averaging") + ")";
+          for (const auto &t : lc.tractions)
+            loads += (loads.empty() ? "" : "; ") + ("traction on `" + t.first + "`");
+          for (const auto &p : lc.pressures)
+            loads += (loads.empty() ? "" : "; ") + ("pressure " + format_number(p.second) + " Pa on `" + p.first + "`");
+          const auto &peak = finest.cases[c].solution.peak_body;
+          const double sf  = yield / peak.von_mises;
+          rows.push_back({lc.name, loads, format_number(peak.von_mises / 1e6),
+                          "(" + format_number(peak.location[0] * 1e3, 3) + ", " +
+                            format_number(peak.location[1] * 1e3, 3) + ", " +
+                            format_number(peak.location[2] * 1e3, 3) + ")",
+                          format_number(bands[c] * 100, 2) + " %",
+                          format_number(peak.von_mises / yield, 3), format_number(peak.von_mises / ultimate, 3),
+                          format_number(sf, 3), format_number(cases[c]["required_safety_factor"].get<double>(), 3),
+                          cases[c]["verdict"].get<std::string>()});
+        }
+      report.table({"load case", "loads", "peak σ_vm (MPa)", "at (mm)", "mesh band", "utilisation (yield)",
+                    "utilisation (ultimate)", "safety factor", "required", "verdict"},
+                   rows);
+      report.paragraph("Peak σ_vm is the largest von Mises stress of the FE field (evaluated at every "
+                       "cell vertex, where the piecewise-polynomial stress of a simplex takes its extremes) "
+                       "outside the load-introduction zones. The mesh band is the relative change of that "
+                       "peak between the two finest meshes; the verdict applies it on the unsafe side.");
+
+      report.heading(2, "Load introduction (reported apart)");
+      report.paragraph("Within " + format_number(config.fe_settings.load_introduction_distance * 1e3) +
+                       " mm of a clamped or rigidly coupled surface the idealised boundary condition "
+                       "creates a stress singularity at the edge of the constraint: its peak grows without "
+                       "bound under refinement and says nothing about the real, bolted part, so it is "
+                       "listed here and kept out of the verdict.");
+      rows.clear();
+      for (unsigned c = 0; c < config.load_cases.size(); ++c)
+        {
+          std::string series;
+          for (const auto &l : levels)
+            series += (series.empty() ? "" : " → ") +
+                      format_number(l.cases[c].solution.peak_load_introduction.von_mises / 1e6, 4);
+          rows.push_back({config.load_cases[c].load_case.name, series});
+        }
+      report.table({"load case", "load-introduction peak σ_vm over the mesh series (MPa)"}, rows);
+
+      report.heading(2, "Mesh convergence");
+      std::vector<std::string> header = {"mesh size (m)", "cells", "DoFs"};
+      for (const auto &lc : config.load_cases)
+        header.push_back(lc.load_case.name + " (MPa)");
+      header.push_back("CG iterations");
+      rows.clear();
+      for (const auto &l : levels)
+        {
+          std::vector<std::string> row = {format_number(l.mesh_size), std::to_string(l.n_cells),
+                                          std::to_string(l.n_dofs)};
+          std::string its;
+          for (const auto &c : l.cases)
+            {
+              row.push_back(format_number(c.solution.peak_body.von_mises / 1e6, 5));
+              its += (its.empty() ? "" : "/") + std::to_string(c.solution.cg_iterations);
+            }
+          row.push_back(its);
+          rows.push_back(row);
+        }
+      report.table(header, rows);
+
+      report.heading(2, "Equilibrium check (finest mesh)");
+      rows.clear();
+      for (unsigned c = 0; c < config.load_cases.size(); ++c)
+        {
+          std::string wrenches;
+          for (const auto &[surface, w] : finest.cases[c].solution.surface_wrenches)
+            wrenches += (wrenches.empty() ? "" : "; ") +
+                        ("`" + surface + "`: F = (" + format_number(w.force[0]) + ", " +
+                         format_number(w.force[1]) + ", " + format_number(w.force[2]) + ") N");
+          const double e = finest.cases[c].equilibrium_error;
+          rows.push_back({config.load_cases[c].load_case.name, wrenches,
+                          std::isnan(e) ? "n/a" : format_number(e, 2)});
+        }
+      report.table({"load case", "wrench received by each surface", "|Σ reactions + loads| / |loads|"}, rows);
+
+      report.heading(2, "Assumptions");
+      report.bullet("Linear elasticity, small strains and rotations; no contact, no preload, no plasticity.");
+      report.bullet("Threads are not modelled: the tapped holes' walls are the load-introduction surfaces, "
+                    "tied to the bolt by a rigid (RBE2-like) or averaging (RBE3-like) coupling.");
+      report.bullet("Curved boundaries are faceted (first-order gmsh geometry), which caps the convergence "
+                    "rate of degree-2 stresses near the slot roots (validation.md §4); the mesh band "
+                    "covers the resulting error.");
+      report.paragraph("");
+
+      report.heading(2, "Timing (finest mesh)");
+      rows.clear();
+      for (const auto &[name, seconds] : finest.seconds)
+        rows.push_back({name, format_number(seconds, 3)});
+      rows.push_back({"whole run (all levels)", format_number(wall_time, 3)});
+      report.table({"section", "wall time (s)"}, rows);
+      report.write(context.output_directory / "report.md");
+
+      std::cout << "  verdict: " << (all_pass ? "pass" : "fail") << ", governing '"
+                << config.load_cases[governing].load_case.name << "', peak "
+                << g.peak_body.von_mises / 1e6 << " MPa, safety factor "
+                << yield / g.peak_body.von_mises << std::endl;
+    }
+  } // namespace
+
+  std::unique_ptr<Scene> create_load_cell_static_scene()
+  {
+    return std::make_unique<LoadCellStaticScene>();
+  }
+} // namespace seiche::app
