@@ -734,6 +734,7 @@ namespace seiche::fe
           }
         iterations = control.last_step();
       }
+    solve_iterations.push_back(iterations);
     constraints.set_zero(x);
     u = x;
     u += u_g;

@@ -155,6 +155,8 @@ namespace seiche::fe
     const Settings                 &get_settings() const { return settings; }
     dealii::TimerOutput            &get_timer() { return timer; }
     bool                            is_simplex_mesh() const { return simplex; }
+    /// CG iterations of every solve so far, in order (unit motions of rigid couplings included).
+    const std::vector<unsigned int> &get_solve_iterations() const { return solve_iterations; }
 
   private:
     /// Elasticity tensor-free form of σ(ε) = λ tr(ε) I + 2 μ ε, with the plane-stress λ in 2-D.
@@ -199,7 +201,8 @@ namespace seiche::fe
       dealii::FullMatrix<double>                         wrench_matrix;
       bool                                               ready = false;
     };
-    UnitMotions unit_motions;
+    UnitMotions               unit_motions;
+    std::vector<unsigned int> solve_iterations;
     void        compute_unit_motions();
 
     mutable dealii::TimerOutput timer;

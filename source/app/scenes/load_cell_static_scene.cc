@@ -67,6 +67,7 @@ namespace seiche::app
       dealii::types::global_dof_index n_dofs = 0;
       std::vector<CaseResult> cases;
       std::map<std::string, double> seconds;
+      std::vector<unsigned int>     cg_iterations; ///< of every solve, unit motions included
     };
 
     class LoadCellStaticScene : public Scene
@@ -424,8 +425,7 @@ namespace seiche::app
           std::cout << "    load case '" << lc.name << "': peak von Mises "
                     << r.solution.peak_body.von_mises / 1e6 << " MPa (body), "
                     << r.solution.peak_load_introduction.von_mises / 1e6
-                    << " MPa (load introduction), " << r.solution.cg_iterations
-                    << " CG iterations" << std::endl;
+                    << " MPa (load introduction)" << std::endl;
           if (write_output)
             {
               const std::string name = "loadcase_" + std::to_string(c + 1) + ".vtu";
@@ -443,6 +443,11 @@ namespace seiche::app
       for (const auto &[name, seconds] :
            problem.get_timer().get_summary_data(dealii::TimerOutput::total_wall_time))
         result.seconds[name] = seconds;
+      result.cg_iterations = problem.get_solve_iterations();
+      std::cout << "    CG iterations per solve:";
+      for (const unsigned it : result.cg_iterations)
+        std::cout << ' ' << it;
+      std::cout << std::endl;
       return result;
     }
 
@@ -502,7 +507,7 @@ namespace seiche::app
                               {"max_von_mises_Pa", l.cases[c].solution.peak_body.von_mises},
                               {"load_introduction_peak_Pa",
                                l.cases[c].solution.peak_load_introduction.von_mises},
-                              {"cg_iterations", l.cases[c].solution.cg_iterations}});
+                              {"cg_iterations", l.cg_iterations}});
           nlohmann::json reactions = nlohmann::json::object();
           for (const auto &[surface, w] : finest.cases[c].solution.surface_wrenches)
             reactions[surface] = {{"force_N", w.force}, {"moment_Nm", w.moment},
@@ -639,7 +644,7 @@ namespace seiche::app
       std::vector<std::string> header = {"mesh size (m)", "cells", "DoFs"};
       for (const auto &lc : config.load_cases)
         header.push_back(lc.load_case.name + " (MPa)");
-      header.push_back("CG iterations");
+      header.push_back("CG iterations of each solve");
       rows.clear();
       for (const auto &l : levels)
         {
@@ -647,10 +652,9 @@ namespace seiche::app
                                           std::to_string(l.n_dofs)};
           std::string its;
           for (const auto &c : l.cases)
-            {
-              row.push_back(format_number(c.solution.peak_body.von_mises / 1e6, 5));
-              its += (its.empty() ? "" : "/") + std::to_string(c.solution.cg_iterations);
-            }
+            row.push_back(format_number(c.solution.peak_body.von_mises / 1e6, 5));
+          for (const unsigned it : l.cg_iterations)
+            its += (its.empty() ? "" : "/") + std::to_string(it);
           row.push_back(its);
           rows.push_back(row);
         }

@@ -1,0 +1,64 @@
+// Running the `seiche` executable from a test, as a user would.
+#pragma once
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace seiche::testing
+{
+  struct RunResult
+  {
+    int         exit_code = -1;
+    std::string output; ///< stdout and stderr together
+  };
+
+  inline std::string seiche_binary()
+  {
+    const char *b = std::getenv("SEICHE_BINARY");
+    return b ? b : "seiche";
+  }
+
+  inline std::filesystem::path source_dir()
+  {
+    const char *s = std::getenv("SEICHE_SOURCE_DIR");
+    return s ? s : ".";
+  }
+
+  inline RunResult run_seiche(const std::string &arguments)
+  {
+    RunResult   result;
+    const auto  command = seiche_binary() + " " + arguments + " 2>&1";
+    FILE       *pipe    = popen(command.c_str(), "r");
+    std::array<char, 4096> buffer;
+    while (pipe && std::fgets(buffer.data(), buffer.size(), pipe))
+      result.output += buffer.data();
+    const int status = pipe ? pclose(pipe) : -1;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return result;
+  }
+
+  inline void write_text(const std::filesystem::path &path, const std::string &text)
+  {
+    std::ofstream out(path);
+    out << text;
+  }
+
+  inline std::string read_text(const std::filesystem::path &path)
+  {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+
+  /// A fresh, empty folder for one test.
+  inline std::filesystem::path fresh_directory(const std::string &name)
+  {
+    const auto dir = std::filesystem::temp_directory_path() / ("seiche_test_" + name);
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+  }
+} // namespace seiche::testing
