@@ -673,7 +673,7 @@ namespace seiche::app
           rows.push_back({config.load_cases[c].load_case.name, wrenches,
                           std::isnan(e) ? "n/a" : format_number(e, 2)});
         }
-      report.table({"load case", "wrench received by each surface", "|Σ reactions + loads| / |loads|"}, rows);
+      report.table({"load case", "wrench received by each surface", "‖Σ reactions + loads‖ / ‖loads‖"}, rows);
 
       report.heading(2, "Assumptions");
       report.bullet("Linear elasticity, small strains and rotations; no contact, no preload, no plasticity.");
