@@ -12,6 +12,7 @@ namespace seiche::app
        "linear-elastic FE model of the S-beam load cell (or any gmsh mesh) under load cases, "
        "with mesh-convergence series and a yield-margin report",
        &create_load_cell_static_scene},
+      {"load-cell reduction", "Craig-Bampton superelement of the load cell (HDF5) with stress modes, for the multibody model", &create_load_cell_reduction_scene},
     };
     return scenes;
   }

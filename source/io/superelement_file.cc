@@ -291,7 +291,7 @@ namespace seiche::io
           w.attribute("/", "dof_order", std::string("bottom u_x u_y u_z theta_x theta_y theta_z, "
                                                     "top (same), modes 1..k"));
           for (const char *g : {"/reduced", "/interface", "/modes", "/hotspots", "/invariants",
-                                "/orthonormal", "/parameters", "/full_field"})
+                                "/orthonormal", "/parameters", "/validation", "/full_field"})
             w.group(g);
           w.matrix("/reduced/mass", data.mass);
           w.matrix("/reduced/stiffness", data.stiffness);
@@ -309,6 +309,8 @@ namespace seiche::io
           w.vector("/orthonormal/frequencies_Hz", data.orthonormal_frequencies_Hz);
           for (const auto &[name, value] : data.parameters)
             w.attribute("/parameters", name, value);
+          w.vector("/validation/full_fixed_free_frequencies_Hz", data.full_fixed_free_frequencies_Hz);
+          w.vector("/validation/full_free_frequencies_Hz", data.full_free_frequencies_Hz);
           w.matrix("/full_field/points", data.field_points);
           w.integer_matrix("/full_field/cells", data.field_cells);
           w.matrix("/full_field/displacement_modes", data.field_displacement_modes);
@@ -355,6 +357,8 @@ namespace seiche::io
     data.orthonormal_frequencies_Hz = r.matrix("/orthonormal/frequencies_Hz", nb - 6, 0);
     for (const auto &name : r.attribute_names("/parameters"))
       data.parameters[name] = r.string_attribute("/parameters", name);
+    data.full_fixed_free_frequencies_Hz = r.matrix("/validation/full_fixed_free_frequencies_Hz", -1, 0);
+    data.full_free_frequencies_Hz       = r.matrix("/validation/full_free_frequencies_Hz", -1, 0);
     if (full_field == FullField::read)
       {
         data.field_points = r.matrix("/full_field/points", -1, 3);

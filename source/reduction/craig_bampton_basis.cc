@@ -4,10 +4,12 @@
 
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/numerics/data_out.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <stdexcept>
 
@@ -424,6 +426,38 @@ namespace seiche::reduction
     compute_reference_frequencies();
   }
 
+  void CraigBamptonBasis::output_results(const std::filesystem::path &vtu) const
+  {
+    // Every basis vector as a displacement field: the 12 constraint modes, then the modes.
+    static const char *dof_names[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+    DataOut<3>         data_out;
+    data_out.attach_dof_handler(elasticity->get_dof_handler());
+    std::vector<Vector<double>> fields(n_basis_vectors(), Vector<double>(basis.rows()));
+    const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_field(
+      3, DataComponentInterpretation::component_is_part_of_vector);
+    for (unsigned int j = 0; j < n_basis_vectors(); ++j)
+      {
+        Eigen::Map<Eigen::VectorXd>(fields[j].begin(), basis.rows()) = basis.col(j);
+        const std::string name = j < 12 ? std::string(j < 6 ? "bottom_" : "top_") + dof_names[j % 6]
+                                        : "mode_" + std::to_string(j - 11);
+        data_out.add_data_vector(fields[j], std::vector<std::string>(3, name),
+                                 DataOut<3>::type_dof_data, vector_field);
+      }
+    data_out.build_patches(elasticity->get_mapping(),
+                           elasticity->is_simplex_mesh() ? 1 : fe_settings.degree);
+    DataOutBase::VtkFlags flags;
+    flags.compression_level = DataOutBase::VtkFlags::best_speed;
+    data_out.set_flags(flags);
+    const std::filesystem::path tmp = vtu.parent_path() / ("." + vtu.filename().string() + ".tmp");
+    {
+      std::ofstream out(tmp);
+      data_out.write_vtu(out);
+      if (!out)
+        throw std::runtime_error("cannot write '" + vtu.string() + "'");
+    }
+    std::filesystem::rename(tmp, vtu);
+  }
+
   TrilinosWrappers::MPI::Vector CraigBamptonBasis::expand(const Eigen::VectorXd &q) const
   {
     const Eigen::VectorXd         u = basis * q;
@@ -457,6 +491,10 @@ namespace seiche::reduction
     data.rigid_flexible_coupling      = rigid_flexible_coupling;
     data.orthonormal_basis            = orthonormal_basis;
     data.orthonormal_frequencies_Hz   = orthonormal_frequencies_Hz;
+    data.full_fixed_free_frequencies_Hz =
+      Eigen::Map<const Eigen::VectorXd>(references.full_fixed_free.data(), references.full_fixed_free.size());
+    data.full_free_frequencies_Hz =
+      Eigen::Map<const Eigen::VectorXd>(references.full_free.data(), references.full_free.size());
     data.field_points                 = vertex_points;
     data.field_cells                  = cells;
     data.field_displacement_modes     = vertex_displacement_modes;

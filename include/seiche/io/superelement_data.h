@@ -58,6 +58,11 @@ namespace seiche::io
     Eigen::MatrixXd orthonormal_basis;
     Eigen::VectorXd orthonormal_frequencies_Hz;
 
+    /// Validation figures stored with the basis (empty when not computed): the first flexible
+    /// natural frequencies (Hz) of the full FE model, bottom held / top free and free–free.
+    Eigen::VectorXd full_fixed_free_frequencies_Hz;
+    Eigen::VectorXd full_free_frequencies_Hz;
+
     /// Full field at the mesh vertices, read only on request (it is large): positions
     /// (n × 3), cells as vertex indices (one row per cell), displacement modes (3 n × (12 + k),
     /// row 3 v + d) and vertex-averaged stress modes (6 n × (12 + k), row 6 v + Voigt index).

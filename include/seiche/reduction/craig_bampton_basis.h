@@ -103,6 +103,9 @@ namespace seiche::reduction
     /// parameters are the caller's, see load_or_build_superelement()).
     io::SuperelementData superelement() const;
 
+    /// Every basis vector as a displacement field (VTU, written atomically).
+    void output_results(const std::filesystem::path &vtu) const;
+
     /// u = T q on every FE DOF.
     dealii::TrilinosWrappers::MPI::Vector expand(const Eigen::VectorXd &q) const;
     /// Interface node positions, bottom then top.
@@ -113,6 +116,7 @@ namespace seiche::reduction
     const Eigen::VectorXd &modal_frequencies_Hz() const { return frequencies_Hz; }
     const std::vector<StressHotSpot> &hot_spots() const { return hotspots; }
     const ReferenceFrequencies       &reference_frequencies() const { return references; }
+    unsigned int get_n_dofs() const { return static_cast<unsigned int>(interface_of.size()); }
     unsigned int n_interior_dofs() const { return static_cast<unsigned int>(interior.size()); }
     unsigned int n_basis_vectors() const { return 12 + parameters.n_modes; }
     /// Reduced coordinates of the static response to a unit wrench (F, M about the node) on

@@ -1,0 +1,329 @@
+// Scene "load-cell reduction": the Craig–Bampton superelement of the load cell for the
+// multibody model (DESIGN.md; validation.md §5). Meshes the .geo, builds the basis (or reuses
+// the superelement file of the output folder when its input hash matches), writes the
+// superelement HDF5 file, summary.json with the full-vs-reduced frequencies, a VTU of the basis
+// vectors and report.md.
+#include <seiche/app/parameter_parsing.h>
+#include <seiche/app/scenes.h>
+#include <seiche/fe/gmsh_mesh.h>
+#include <seiche/io/atomic_file.h>
+#include <seiche/io/summary_json.h>
+#include <seiche/reduction/craig_bampton_basis.h>
+#include <seiche/reduction/reduced_model.h>
+#include <seiche/reduction/superelement_cache.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+namespace seiche::app
+{
+  namespace
+  {
+    using dealii::Patterns::Anything;
+    using dealii::Patterns::Bool;
+    using dealii::Patterns::Double;
+    using dealii::Patterns::Integer;
+    using dealii::Patterns::Selection;
+
+    class LoadCellReductionScene : public Scene
+    {
+    public:
+      void declare_parameters(dealii::ParameterHandler &prm) const override;
+      void parse_parameters(dealii::ParameterHandler &prm, const RunContext &context) override;
+      void run(const RunContext &context) override;
+
+    private:
+      std::filesystem::path                   mesh_file;
+      std::map<std::string, double>           geometry_parameters;
+      double                                  mesh_size = 0;
+      fe::ElasticityProblem<3>::Settings      fe_settings;
+      fe::IsotropicElasticMaterial            material;
+      reduction::CraigBamptonParameters       cb;
+      std::string                             superelement_name;
+      bool                                    write_vtu = true;
+    };
+
+    void LoadCellReductionScene::declare_parameters(dealii::ParameterHandler &prm) const
+    {
+      prm.enter_subsection("Mesh");
+      prm.declare_entry("Mesh file", "../meshes/s_beam_loadcell.geo", Anything(),
+                        "A gmsh .geo (meshed here) or first-order .msh, relative to this .prm.");
+      prm.declare_entry("Geometry parameters", "", Anything(),
+                        "'name = value' items, separated by commas, overriding the .geo's.");
+      prm.declare_entry("Mesh size", "0.002", Double(0), "Element size in the bulk (m).");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Finite elements");
+      prm.declare_entry("Degree", "2", Integer(1, 3), "Polynomial degree (2: no bending locking).");
+      prm.declare_entry("Solver tolerance", "1e-10", Double(0, 1e-2),
+                        "Relative CG tolerance of the FE model's static solves.");
+      prm.declare_entry("Load introduction distance", "0.002", Double(0),
+                        "Points this close (m) to a coupled surface are not hot-spot candidates: "
+                        "the stress next to a rigid coupling is singular.");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Material");
+      prm.declare_entry("Name", "304 stainless steel", Anything(), "");
+      prm.declare_entry("Young's modulus", "198.5e9", Double(), "E (Pa).");
+      prm.declare_entry("Poisson's ratio", "0.294", Double(), "ν (−1 < ν < 0.5).");
+      prm.declare_entry("Density", "7900", Double(), "ρ (kg/m³).");
+      prm.declare_entry("Yield strength", "215e6", Double(), "Pa.");
+      prm.declare_entry("Ultimate strength", "505e6", Double(), "Pa.");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Craig-Bampton");
+      prm.declare_entry("Bottom interface", "bottom_load", Anything(),
+                        "Physical surface of the bottom interface (bolted to the platform).");
+      prm.declare_entry("Top interface", "top_load", Anything(),
+                        "Physical surface of the top interface (bolted to the jig).");
+      prm.declare_entry("Coupling", "rigid", Selection("rigid|averaging"),
+                        "How each surface is tied to its 6-DOF node: rigid (RBE2-like); "
+                        "averaging (RBE3-like) is not implemented yet.");
+      prm.declare_entry("Number of modes", "20", Integer(0), "k fixed-interface normal modes.");
+      prm.declare_entry("Shift frequency", "10", Double(0),
+                        "f (Hz) of the shift-invert shift σ = −(2π f)².");
+      prm.declare_entry("Hot spots per load", "2", Integer(1),
+                        "Highest-stressed cell vertices kept per unit interface load (12 loads).");
+      prm.declare_entry("Reference frequencies", "10", Integer(0),
+                        "Flexible frequencies of the full-model references (fixed–free, "
+                        "free–free) in summary.json; 0 skips them.");
+      prm.declare_entry("Superelement file", "superelement.h5", Anything(),
+                        "File name of the superelement in the output directory; reused when "
+                        "its input hash matches.");
+      prm.declare_entry("Write VTU", "true", Bool(), "Write every basis vector as a VTU field.");
+      prm.leave_subsection();
+    }
+
+    void LoadCellReductionScene::parse_parameters(dealii::ParameterHandler &prm,
+                                                  const RunContext         &context)
+    {
+      prm.enter_subsection("Mesh");
+      mesh_file = context.resolve(prm.get("Mesh file"));
+      if (!std::filesystem::is_regular_file(mesh_file))
+        throw std::invalid_argument("Mesh/Mesh file: '" + mesh_file.string() + "' does not exist");
+      if (mesh_file.extension() != ".geo" && mesh_file.extension() != ".msh")
+        throw std::invalid_argument("Mesh/Mesh file: expected a .geo or .msh file, got '" +
+                                    mesh_file.string() + "'");
+      for (const auto &item : split(prm.get("Geometry parameters"), ','))
+        if (!trim(item).empty())
+          {
+            const auto eq = item.find('=');
+            if (eq == std::string::npos)
+              throw std::invalid_argument("Mesh/Geometry parameters: expected 'name = value', got '" +
+                                          item + "'");
+            geometry_parameters[trim(item.substr(0, eq))] =
+              parse_numbers(item.substr(eq + 1), "Mesh/Geometry parameters", 1, 1)[0];
+          }
+      mesh_size = prm.get_double("Mesh size");
+      if (!(mesh_size > 0))
+        throw std::invalid_argument("Mesh/Mesh size must be positive");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Finite elements");
+      fe_settings.degree                     = prm.get_integer("Degree");
+      fe_settings.relative_tolerance         = prm.get_double("Solver tolerance");
+      fe_settings.load_introduction_distance = prm.get_double("Load introduction distance");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Material");
+      material.name              = prm.get("Name");
+      material.youngs_modulus    = prm.get_double("Young's modulus");
+      material.poissons_ratio    = prm.get_double("Poisson's ratio");
+      material.density           = prm.get_double("Density");
+      material.yield_strength    = prm.get_double("Yield strength");
+      material.ultimate_strength = prm.get_double("Ultimate strength");
+      prm.leave_subsection();
+      try
+        {
+          material.check();
+        }
+      catch (const std::invalid_argument &e)
+        {
+          throw std::invalid_argument(std::string("subsection Material: ") + e.what());
+        }
+
+      prm.enter_subsection("Craig-Bampton");
+      cb.bottom_interface        = trim(prm.get("Bottom interface"));
+      cb.top_interface           = trim(prm.get("Top interface"));
+      cb.coupling                = prm.get("Coupling") == "rigid" ? fe::Coupling::rigid
+                                                                  : fe::Coupling::averaging;
+      cb.n_modes                 = prm.get_integer("Number of modes");
+      cb.shift_frequency_Hz      = prm.get_double("Shift frequency");
+      cb.hotspots_per_load       = prm.get_integer("Hot spots per load");
+      cb.n_reference_frequencies = prm.get_integer("Reference frequencies");
+      superelement_name          = trim(prm.get("Superelement file"));
+      write_vtu                  = prm.get_bool("Write VTU");
+      prm.leave_subsection();
+      if (superelement_name.empty() ||
+          std::filesystem::path(superelement_name).filename() != superelement_name)
+        throw std::invalid_argument("Craig-Bampton/Superelement file: expected a file name (it "
+                                    "is written into the output directory), got '" +
+                                    superelement_name + "'");
+      try
+        {
+          cb.check();
+        }
+      catch (const std::invalid_argument &e)
+        {
+          throw std::invalid_argument(std::string("subsection ") + e.what());
+        }
+
+      // The interface surfaces must exist before any work: the physical groups of the mesh.
+      fe::PhysicalGroups groups;
+      if (mesh_file.extension() == ".msh")
+        groups = fe::read_physical_groups(mesh_file, 3);
+      else
+        {
+          const auto tmp = std::filesystem::temp_directory_path() /
+                           ("seiche_check_" + std::to_string(::getpid()) + ".msh");
+          auto params         = geometry_parameters;
+          params["mesh_size"] = 4 * mesh_size;
+          groups              = fe::mesh_geo_file(mesh_file, tmp, 3, params);
+          std::filesystem::remove(tmp);
+        }
+      for (const auto &[entry, surface] : {std::pair{"Bottom interface", cb.bottom_interface},
+                                           std::pair{"Top interface", cb.top_interface}})
+        try
+          {
+            groups.boundary_id(surface);
+          }
+        catch (const std::invalid_argument &e)
+          {
+            throw std::invalid_argument(std::string("Craig-Bampton/") + entry + ": " + e.what() +
+                                        " in '" + mesh_file.string() + "'");
+          }
+    }
+
+    void LoadCellReductionScene::run(const RunContext &context)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      std::filesystem::path msh = mesh_file;
+      fe::PhysicalGroups    groups;
+      auto                  params = geometry_parameters;
+      params["mesh_size"]          = mesh_size;
+      if (mesh_file.extension() == ".geo")
+        {
+          msh    = context.output_directory / "mesh.msh";
+          groups = fe::mesh_geo_file(mesh_file, msh, 3, params);
+        }
+      else
+        groups = fe::read_physical_groups(msh, 3);
+      dealii::Triangulation<3> triangulation;
+      fe::read_gmsh_mesh<3>(msh, triangulation);
+
+      // Everything the superelement depends on, hashed: a later run reuses the file only when
+      // none of it changed.
+      reduction::InputHash inputs;
+      inputs.add_file("mesh/file", mesh_file);
+      for (const auto &[name, value] : params)
+        inputs.add("mesh/" + name, value);
+      inputs.add("fe/degree", fe_settings.degree);
+      inputs.add("fe/load_introduction_distance", fe_settings.load_introduction_distance);
+      inputs.add("material/youngs_modulus", material.youngs_modulus);
+      inputs.add("material/poissons_ratio", material.poissons_ratio);
+      inputs.add("material/density", material.density);
+      inputs.add("cb/bottom_interface", cb.bottom_interface);
+      inputs.add("cb/top_interface", cb.top_interface);
+      inputs.add("cb/coupling", "rigid");
+      inputs.add("cb/n_modes", cb.n_modes);
+      inputs.add("cb/shift_frequency_Hz", cb.shift_frequency_Hz);
+      inputs.add("cb/hotspots_per_load", cb.hotspots_per_load);
+      inputs.add("cb/n_reference_frequencies", cb.n_reference_frequencies);
+
+      const auto path = context.output_directory / superelement_name;
+      std::map<std::string, double> phases;
+      unsigned int                  n_dofs = 0;
+      const auto cached = reduction::load_or_build_superelement(path, inputs, [&] {
+        reduction::CraigBamptonBasis basis(triangulation, groups, material, fe_settings, cb);
+        std::cout << "  building the Craig-Bampton basis (k = " << cb.n_modes << ")" << std::endl;
+        basis.run();
+        phases = basis.phase_wall_times();
+        n_dofs = basis.get_n_dofs();
+        if (write_vtu)
+          {
+            const auto t = std::chrono::steady_clock::now();
+            basis.output_results(context.output_directory / "basis.vtu");
+            phases["vtu"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+          }
+        return basis.superelement();
+      });
+      const io::SuperelementData &se = cached.data;
+      std::cout << "  superelement " << (cached.reused ? "reused from " : "written to ")
+                << path.string() << std::endl;
+
+      auto to_list = [](const Eigen::VectorXd &v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+      const unsigned int n_ref = cb.n_reference_frequencies;
+      const auto reduced_fixed_free = reduction::reduced_frequencies_Hz(se.stiffness, se.mass, true, n_ref);
+      const auto reduced_free       = reduction::reduced_frequencies_Hz(se.stiffness, se.mass, false, n_ref);
+      const auto full_fixed_free    = to_list(se.full_fixed_free_frequencies_Hz);
+      const auto full_free          = to_list(se.full_free_frequencies_Hz);
+      auto max_error = [](const std::vector<double> &reduced, const std::vector<double> &full, std::size_t n) {
+        double e = 0;
+        for (std::size_t j = 0; j < std::min({n, reduced.size(), full.size()}); ++j)
+          e = std::max(e, std::abs(reduced[j] / full[j] - 1));
+        return e;
+      };
+
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      nlohmann::json summary;
+      summary["scene"]                             = "load-cell reduction";
+      summary["n_interface_dofs"]                  = 12;
+      summary["n_modes"]                           = se.n_modes();
+      summary["frequencies_full_fixed_free_Hz"]    = full_fixed_free;
+      summary["frequencies_reduced_fixed_free_Hz"] = reduced_fixed_free;
+      summary["frequencies_full_free_Hz"]          = full_free;
+      summary["frequencies_reduced_free_Hz"]       = reduced_free;
+      summary["max_relative_error_first_6_fixed_free"] = max_error(reduced_fixed_free, full_fixed_free, 6);
+      summary["max_relative_error_first_6_free"]       = max_error(reduced_free, full_free, 6);
+      summary["fixed_interface_frequencies_Hz"]    = to_list(se.modal_frequencies_Hz);
+      summary["mass_kg"]                           = se.total_mass;
+      summary["center_of_mass_m"]                  = to_list(se.center_of_mass);
+      summary["n_hotspots"]                        = se.hotspot_positions.rows();
+      summary["superelement_file"]                 = path.filename().string();
+      summary["superelement_reused"]               = cached.reused;
+      summary["input_hash"]                        = se.input_hash;
+      if (!cached.reused)
+        {
+          summary["n_dofs"]              = n_dofs;
+          summary["phase_wall_times_s"]  = phases;
+        }
+      summary["wall_time_s"] = wall;
+      io::write_json(context.output_directory / "summary.json", summary);
+
+      std::ostringstream report;
+      report << "# Craig–Bampton superelement of the load cell\n\n"
+             << "- Mesh: " << mesh_file.filename().string() << ", mesh size " << mesh_size
+             << " m, degree " << fe_settings.degree << "\n"
+             << "- Interfaces: '" << cb.bottom_interface << "' (bottom), '" << cb.top_interface
+             << "' (top), rigid coupling to their centroids; k = " << se.n_modes() << " modes\n"
+             << "- Superelement: " << path.filename().string()
+             << (cached.reused ? " (reused, inputs unchanged)" : " (built)") << ", input hash "
+             << se.input_hash << "\n"
+             << "- Mass " << se.total_mass << " kg, centre of mass (" << se.center_of_mass.transpose()
+             << ") m\n\n"
+             << "| mode | full fixed–free (Hz) | reduced | full free–free (Hz) | reduced |\n"
+             << "|---|---|---|---|---|\n";
+      for (unsigned int j = 0; j < n_ref; ++j)
+        {
+          auto cell = [j](const std::vector<double> &v) {
+            return j < v.size() ? (std::ostringstream() << v[j]).str() : std::string("–");
+          };
+          report << "| " << j + 1 << " | " << cell(full_fixed_free) << " | " << cell(reduced_fixed_free)
+                 << " | " << cell(full_free) << " | " << cell(reduced_free) << " |\n";
+        }
+      report << "\nWall time " << wall << " s.\n";
+      io::write_file_atomically(context.output_directory / "report.md", report.str());
+      std::cout << "  first fixed-free frequency: full " << (full_fixed_free.empty() ? 0.0 : full_fixed_free[0])
+                << " Hz, reduced " << (reduced_fixed_free.empty() ? 0.0 : reduced_fixed_free[0])
+                << " Hz; wall time " << wall << " s" << std::endl;
+    }
+  } // namespace
+
+  std::unique_ptr<Scene> create_load_cell_reduction_scene()
+  {
+    return std::make_unique<LoadCellReductionScene>();
+  }
+} // namespace seiche::app
