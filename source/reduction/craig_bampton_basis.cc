@@ -6,6 +6,8 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/numerics/data_out.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -153,8 +155,7 @@ namespace seiche::reduction
     wall_times["factorisation"] = seconds_since(start);
   }
 
-  SparseMatrix CraigBamptonBasis::project(const SparseMatrix              &A,
-                                          const std::vector<unsigned int> &masters) const
+  SparseMatrix CraigBamptonBasis::prolongation(const std::vector<unsigned int> &masters) const
   {
     const auto n_dofs = static_cast<unsigned int>(interface_of.size());
     std::vector<int> interior_index(n_dofs, -1);
@@ -176,8 +177,23 @@ namespace seiche::reduction
               }
     SparseMatrix P(n_dofs, interior.size() + 6 * masters.size());
     P.setFromTriplets(entries.begin(), entries.end());
-    const SparseMatrix Pt = P.transpose();
+    return P;
+  }
+
+  SparseMatrix CraigBamptonBasis::project(const SparseMatrix              &A,
+                                          const std::vector<unsigned int> &masters) const
+  {
+    const SparseMatrix P = prolongation(masters), Pt = P.transpose();
     return SparseMatrix(Pt * A * P);
+  }
+
+  double CraigBamptonBasis::peak_von_mises(const Eigen::VectorXd &u) const
+  {
+    TrilinosWrappers::MPI::Vector v(complete_index_set(u.size()), MPI_COMM_SELF);
+    for (Eigen::Index i = 0; i < u.size(); ++i)
+      v(i) = u[i];
+    v.compress(VectorOperation::insert);
+    return elasticity->stress_peaks(v).first.von_mises;
   }
 
   Eigen::VectorXd CraigBamptonBasis::rigid_field(const unsigned int s, const unsigned int mode) const
@@ -402,6 +418,7 @@ namespace seiche::reduction
       {
         const std::vector<unsigned int> masters =
           bottom_held ? std::vector<unsigned int>{1} : std::vector<unsigned int>{0, 1};
+        const SparseMatrix           P = prolongation(masters);
         const SparseMatrix           A = project(K, masters), B = project(M, masters);
         const ShiftInvertEigensolver solver(A, B, shift);
         const unsigned int           skip  = bottom_held ? 0 : 6;
@@ -411,6 +428,20 @@ namespace seiche::reduction
           full.push_back(frequency_Hz(pairs.eigenvalues[j]));
         (bottom_held ? references.reduced_fixed_free : references.reduced_free) =
           reduced_frequencies_Hz(K_hat, M_hat, bottom_held, n);
+        if (!bottom_held)
+          continue;
+        // Modal stress recovery: the reduced fixed–free modes (bottom coordinates zero)
+        // expanded through T, against the full model's modes; both mass-normalised.
+        const Eigen::Index n_free = n_basis_vectors() - 6;
+        Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> reduced(
+          K_hat.bottomRightCorner(n_free, n_free), M_hat.bottomRightCorner(n_free, n_free));
+        for (unsigned int j = 0; j < std::min<unsigned int>({3, n, static_cast<unsigned int>(n_free)}); ++j)
+          {
+            references.full_fixed_free_peak_stress.push_back(
+              peak_von_mises(P * pairs.eigenvectors.col(j)));
+            references.reduced_fixed_free_peak_stress.push_back(
+              peak_von_mises(basis.rightCols(n_free) * reduced.eigenvectors().col(j)));
+          }
       }
     wall_times["reference frequencies"] = seconds_since(start);
   }

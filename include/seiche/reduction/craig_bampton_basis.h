@@ -73,6 +73,9 @@ namespace seiche::reduction
   {
     std::vector<double> full_fixed_free, reduced_fixed_free; ///< bottom held, top free
     std::vector<double> full_free, reduced_free;             ///< nothing held, rigid modes dropped
+    /// Peak von Mises (Pa, outside the load-introduction zones) of the first three
+    /// mass-normalised fixed–free modes: full model, and the reduced mode recovered through T.
+    std::vector<double> full_fixed_free_peak_stress, reduced_fixed_free_peak_stress;
   };
 
   class CraigBamptonBasis
@@ -130,6 +133,10 @@ namespace seiche::reduction
     /// whose other interface surfaces are held: P maps (interior DOFs, 6 per master) to all
     /// DOFs. With no masters this is the interior block A_ii.
     SparseMatrix project(const SparseMatrix &A, const std::vector<unsigned int> &masters) const;
+    /// The P of project(): (interior DOFs, 6 per master) → all FE DOFs.
+    SparseMatrix prolongation(const std::vector<unsigned int> &masters) const;
+    /// Peak von Mises of a field on every FE DOF.
+    double peak_von_mises(const Eigen::VectorXd &u) const;
     /// Unit rigid motion `mode` of interface `s` about its node, on every DOF.
     Eigen::VectorXd rigid_field(unsigned int s, unsigned int mode) const;
 
