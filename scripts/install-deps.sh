@@ -7,6 +7,7 @@ packages=(
   build-essential cmake            # compiler and build system
   libdeal.ii-dev                   # deal.II 9.4 with Trilinos ML, PETSc, SLEPc, ARPACK, HDF5, gmsh API
   libeigen3-dev                    # dense and sparse algebra of the mbd and sph modules
+  libopenblas0-pthread             # optimised BLAS for CHOLMOD (reduction: ~10x the reference BLAS)
   libhdf5-dev libhdf5-openmpi-dev  # superelement files (the OpenMPI build deal.II links)
   gmsh libgmsh-dev                 # meshing the load cell
   nlohmann-json3-dev               # summary.json
