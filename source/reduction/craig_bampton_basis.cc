@@ -8,6 +8,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <Epetra_CrsMatrix.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -40,11 +42,22 @@ namespace seiche::reduction
 
     SparseMatrix to_eigen(const TrilinosWrappers::SparseMatrix &A)
     {
+      // Row views of the Epetra matrix: deal.II's entry iterator copies every row it visits
+      // and took minutes on the load cell's 3e5 DOFs.
+      const Epetra_CrsMatrix             &E = A.trilinos_matrix();
       std::vector<Eigen::Triplet<double>> entries;
-      entries.reserve(A.n_nonzero_elements());
-      for (auto it = A.begin(); it != A.end(); ++it)
-        if (it->value() != 0)
-          entries.emplace_back(it->row(), it->column(), it->value());
+      entries.reserve(E.NumMyNonzeros());
+      for (int row = 0; row < E.NumMyRows(); ++row)
+        {
+          int     n = 0;
+          double *values = nullptr;
+          int    *columns = nullptr;
+          E.ExtractMyRowView(row, n, values, columns);
+          const auto i = E.RowMap().GID(row);
+          for (int j = 0; j < n; ++j)
+            if (values[j] != 0)
+              entries.emplace_back(i, E.ColMap().GID(columns[j]), values[j]);
+        }
       SparseMatrix B(A.m(), A.n());
       B.setFromTriplets(entries.begin(), entries.end());
       return B;
