@@ -251,6 +251,9 @@ namespace seiche::reduction
         for (unsigned int i = 0; i < interior.size(); ++i)
           basis(interior[i], 12 + m) = modes.eigenvectors(i, m);
       }
+    // The interior factorisation is not needed after Ψ and Φ; its memory (gigabytes on the
+    // load cell) goes before the reference problems are factorised.
+    interior_solver.reset();
     wall_times["eigen-solve"] = seconds_since(start);
   }
 
