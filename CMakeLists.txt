@@ -105,6 +105,9 @@ foreach(module ${_modules})
   endif()
 endforeach()
 
+# Benchmarks are not part of `all` (the test command builds only what the tests need):
+# `cmake --build build --target benchmarks` builds every one of them.
 if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
-  add_subdirectory(benchmarks)
+  add_custom_target(benchmarks)
+  add_subdirectory(benchmarks EXCLUDE_FROM_ALL)
 endif()
