@@ -65,13 +65,17 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # seiche_add_test(NAME <name> SOURCES <files...> LIBRARIES <libs...> [LABELS <labels...>]
-#                 [TIMEOUT <s>] [DEAL_II])
+#                 [TIMEOUT <s>] [MAIN <target>] [DEAL_II])
 # Registers a GoogleTest executable; tests labelled `validation` or `stress` are outside the
-# default run (see README.md).
+# default run (see README.md). MAIN names a library that provides main() instead of
+# GTest::gtest_main (e.g. one that initialises MPI before Trilinos is used).
 function(seiche_add_test)
-  cmake_parse_arguments(T "DEAL_II" "NAME;TIMEOUT" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+  cmake_parse_arguments(T "DEAL_II" "NAME;TIMEOUT;MAIN" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+  if(NOT T_MAIN)
+    set(T_MAIN GTest::gtest_main)
+  endif()
   add_executable(${T_NAME} ${T_SOURCES})
-  target_link_libraries(${T_NAME} PRIVATE ${T_LIBRARIES} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBRARIES} GTest::gtest ${T_MAIN})
   if(T_DEAL_II)
     seiche_deal_ii_target(${T_NAME})
   endif()
