@@ -42,7 +42,7 @@ namespace
   constexpr double L = 0.1, b = 0.02, h = 0.02; // m
   constexpr double F = 1000.0;                  // N, along −z
 
-  IsotropicElasticMaterial material()
+  IsotropicElasticMaterial zero_poisson_steel()
   {
     IsotropicElasticMaterial m;
     m.name           = "steel with nu = 0";
@@ -59,11 +59,11 @@ namespace
   /// Clamp "root", end shear F over "tip"; returns the mean tip deflection −ū_z, and checks
   /// that the clamp's reaction balances the load.
   double tip_deflection(const dealii::Triangulation<3> &triangulation, const PhysicalGroups &groups,
-                        const IsotropicElasticMaterial &steel)
+                        const IsotropicElasticMaterial &material)
   {
     ElasticityProblem<3>::Settings settings;
     settings.degree = 2;
-    ElasticityProblem<3> problem(triangulation, groups, steel, settings);
+    ElasticityProblem<3> problem(triangulation, groups, material, settings);
     problem.setup_system({Support{"root"}}, {});
     problem.assemble_system();
     LoadCase shear;
@@ -126,7 +126,7 @@ namespace
 
 TEST(FeCantilever, HexahedraDegree2ConvergeToTimoshenko)
 {
-  const IsotropicElasticMaterial steel = material();
+  const IsotropicElasticMaterial steel = zero_poisson_steel();
   PhysicalGroups                 groups;
   // Colourised box: x = 0 has boundary id 0, x = L id 1.
   groups.boundaries = {{"root", 0}, {"tip", 1}};
@@ -144,7 +144,7 @@ TEST(FeCantilever, HexahedraDegree2ConvergeToTimoshenko)
 
 TEST(FeCantilever, TetrahedraDegree2ConvergeToTimoshenko)
 {
-  const IsotropicElasticMaterial steel = material();
+  const IsotropicElasticMaterial steel = zero_poisson_steel();
   const char *source = std::getenv("SEICHE_SOURCE_DIR");
   ASSERT_NE(source, nullptr) << "SEICHE_SOURCE_DIR is not set (CTest sets it)";
   const std::filesystem::path geo = std::filesystem::path(source) / "tests/fe/cantilever_box.geo";
