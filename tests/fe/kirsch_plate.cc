@@ -12,10 +12,11 @@
 //
 //   ‖e‖_E² = ∫ (σ_h − σ) : C⁻¹ (σ_h − σ) dA,
 //
-// must fall as O(h^p) for degree p (Ciarlet, The FE Method for Elliptic Problems, Thm 3.2.2)
-// provided the hole is represented as a curve: the mesh is plate_with_a_hole's with its
-// PolarManifold on the hole and TransfiniteInterpolationManifold on the cells, and the
-// ElasticityProblem maps with MappingQ(p). (A faceted hole would cap degree 2 near O(h^1.5).)
+// must fall as O(h^p) for degree p (Ciarlet, The Finite Element Method for Elliptic
+// Problems, ch. 3-4) provided the hole is represented as a curve: the mesh is
+// plate_with_a_hole's with its PolarManifold on the hole and TransfiniteInterpolationManifold
+// on the cells, and the ElasticityProblem maps with MappingQ(p). (A faceted hole would cap
+// degree 2 near O(h^1.5), validation.md §4.)
 #include <seiche/fe/elasticity_problem.h>
 #include <seiche/fe/von_mises.h>
 

@@ -1,6 +1,6 @@
 // Lamé's thick-walled cylinder under internal pressure, plane strain (Timoshenko & Goodier,
-// §33; validation.md §4): a = 10 mm, b = 20 mm, p = 100 MPa, 304 steel. With
-// A = p a² / (b² − a²),
+// ch. 4, stress distributions symmetrical about an axis; validation.md §4): a = 10 mm,
+// b = 20 mm, p = 100 MPa, 304 steel. With A = p a² / (b² − a²),
 //
 //   σ_r = A (1 − b²/r²),   σ_θ = A (1 + b²/r²),   σ_z = ν (σ_r + σ_θ),
 //   u_r = (1 + ν)/E · ((1 − 2ν) A r + A b² / r),

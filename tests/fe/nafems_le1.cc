@@ -9,8 +9,7 @@
 //   x = a(s) cos θ,  y = b(s) sin θ,  a(s) = 2 + 1.25 s,  b(s) = 1 + 1.75 s,
 // which sends s = 0 and s = 1 onto the two ellipses exactly. The same map is attached as a
 // ChartManifold, so refinement and the MappingQ(2) of the degree-2 solution follow the curved
-// edges (a polygonal boundary would move D's stress by more than the tolerance at coarse
-// meshes). The thickness does not enter: stresses of a membrane under edge tractions are
+// edges. The thickness does not enter: the stresses of a membrane under edge tractions are
 // independent of it.
 #include <seiche/fe/elasticity_problem.h>
 
