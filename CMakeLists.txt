@@ -103,6 +103,7 @@ foreach(module ${_modules})
   endif()
 endforeach()
 
+add_subdirectory(tests/common)
 foreach(module ${_modules})
   if(EXISTS ${PROJECT_SOURCE_DIR}/tests/${module}/CMakeLists.txt)
     add_subdirectory(tests/${module})

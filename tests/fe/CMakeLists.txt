@@ -1,24 +1,20 @@
 # Tests of the FE module: analytic validation of ElasticityProblem (validation.md §4) and its
 # input checks. Each problem is its own executable (deal.II translation units are heavy).
 # The `validation`-labelled *_fine tests rerun them on finer meshes, outside the default run.
-add_library(seiche_fe_test_main STATIC main_with_mpi.cc)
-target_link_libraries(seiche_fe_test_main PUBLIC GTest::gtest)
-seiche_deal_ii_target(seiche_fe_test_main)
-
 seiche_add_test(NAME fe_bad_input SOURCES bad_input.cc
-  LIBRARIES seiche_fe MAIN seiche_fe_test_main DEAL_II TIMEOUT 60)
+  LIBRARIES seiche_fe MAIN seiche_test_main_mpi DEAL_II TIMEOUT 60)
 
 seiche_add_test(NAME fe_cantilever_timoshenko SOURCES cantilever_timoshenko.cc
-  LIBRARIES seiche_fe MAIN seiche_fe_test_main DEAL_II TIMEOUT 120)
+  LIBRARIES seiche_fe MAIN seiche_test_main_mpi DEAL_II TIMEOUT 120)
 
 seiche_add_test(NAME fe_lame_cylinder SOURCES lame_cylinder.cc
-  LIBRARIES seiche_fe MAIN seiche_fe_test_main DEAL_II TIMEOUT 60)
+  LIBRARIES seiche_fe MAIN seiche_test_main_mpi DEAL_II TIMEOUT 60)
 
 seiche_add_test(NAME fe_kirsch_plate SOURCES kirsch_plate.cc
-  LIBRARIES seiche_fe MAIN seiche_fe_test_main DEAL_II TIMEOUT 120)
+  LIBRARIES seiche_fe MAIN seiche_test_main_mpi DEAL_II TIMEOUT 120)
 
 seiche_add_test(NAME fe_nafems_le1 SOURCES nafems_le1.cc
-  LIBRARIES seiche_fe MAIN seiche_fe_test_main DEAL_II TIMEOUT 60)
+  LIBRARIES seiche_fe MAIN seiche_test_main_mpi DEAL_II TIMEOUT 60)
 
 # <name>_fine: the same test on finer meshes (SEICHE_FE_FINE=1), outside the default run.
 function(seiche_fe_fine_test name timeout)
