@@ -95,11 +95,12 @@ TEST_F(Cantilever, StaticResponseToInterfaceLoadsIsExact)
       for (unsigned int c = 0; c < 6; ++c)
         u_direct[c] = u[c];
       const double error = (q.segment<6>(6) - u_direct).norm() / u_direct.norm();
+      const double stress_error =
+        std::abs(hotspot_peak(q) - solution.peak_body.von_mises) / solution.peak_body.von_mises;
+      std::cout << "unit load " << j << ": interface displacement error " << error
+                << ", peak von Mises error " << stress_error << std::endl;
       EXPECT_LT(error, 1e-6) << "load " << j;
-      EXPECT_LT(std::abs(hotspot_peak(q) - solution.peak_body.von_mises) /
-                  solution.peak_body.von_mises,
-                1e-4)
-        << "load " << j;
+      EXPECT_LT(stress_error, 1e-4) << "load " << j;
     }
 }
 
