@@ -128,6 +128,7 @@ namespace
     double       mesh_s, setup_s, assembly_s, preconditioner_s, solve_s, total_s;
     unsigned int cg_iterations, cg_solves;
     double       peak_body, peak_zone, force_balance;
+    Vector3      peak_location;
   };
 
   Run run(const Options &o, const unsigned int degree, const double size)
@@ -179,6 +180,7 @@ namespace
       r.total_s += s;
     r.peak_body     = solution.peak_body.von_mises;
     r.peak_zone     = solution.peak_load_introduction.von_mises;
+    r.peak_location = solution.peak_body.location;
     // The clamp's reaction must balance the applied force.
     const auto &reaction = solution.surface_wrenches.at(o.clamp).force;
     double      imbalance = 0, norm = 0;
@@ -244,24 +246,26 @@ int main(int argc, char **argv)
 
       std::ofstream csv(o.csv);
       csv << "degree,mesh_size_m,cells,dofs,mesh_s,setup_s,assembly_s,preconditioner_s,solve_s,"
-             "total_fe_s,cg_solves,cg_iterations,peak_von_mises_body_Pa,peak_von_mises_load_introduction_Pa,"
-             "peak_error_rel,reaction_imbalance_rel\n";
+             "total_fe_s,cg_solves,cg_iterations,peak_von_mises_body_Pa,peak_x_m,peak_y_m,"
+             "peak_z_m,peak_von_mises_load_introduction_Pa,peak_error_rel,reaction_imbalance_rel\n";
       std::printf("\nreference peak: %.3f MPa, %s\n", reference / 1e6, reference_kind.c_str());
-      std::printf("%3s %9s %8s %9s %7s %7s %8s %8s %8s %8s %6s %5s %11s %9s\n", "p", "h [m]",
+      std::printf("%3s %9s %8s %9s %7s %7s %8s %8s %8s %8s %6s %5s %11s %9s  %s\n", "p", "h [m]",
                   "cells", "DoFs", "mesh", "setup", "assembly", "precond", "solve", "total",
-                  "solves", "CG", "peak [MPa]", "error");
+                  "solves", "CG", "peak [MPa]", "error", "peak at (x, y, z) [mm]");
       for (const Run &r : runs)
         {
           const double error = (r.peak_body - reference) / reference;
-          std::printf("%3u %9.5f %8u %9zu %7.2f %7.2f %8.2f %8.2f %8.2f %8.2f %6u %5u %11.3f %8.2f%%\n",
+          std::printf("%3u %9.5f %8u %9zu %7.2f %7.2f %8.2f %8.2f %8.2f %8.2f %6u %5u %11.3f %8.2f%%"
+                      "  (%.1f, %.1f, %.1f)\n",
                       r.degree, r.size, r.n_cells, r.n_dofs, r.mesh_s, r.setup_s, r.assembly_s,
                       r.preconditioner_s, r.solve_s, r.total_s, r.cg_solves, r.cg_iterations,
-                      r.peak_body / 1e6, 100 * error);
+                      r.peak_body / 1e6, 100 * error, 1e3 * r.peak_location[0],
+                      1e3 * r.peak_location[1], 1e3 * r.peak_location[2]);
           csv << r.degree << ',' << r.size << ',' << r.n_cells << ',' << r.n_dofs << ',' << r.mesh_s
               << ',' << r.setup_s << ',' << r.assembly_s << ',' << r.preconditioner_s << ','
               << r.solve_s << ',' << r.total_s << ',' << r.cg_solves << ',' << r.cg_iterations
-              << ',' << r.peak_body
-              << ',' << r.peak_zone << ',' << error << ',' << r.force_balance << '\n';
+              << ',' << r.peak_body << ',' << r.peak_location[0] << ',' << r.peak_location[1]
+              << ',' << r.peak_location[2] << ',' << r.peak_zone << ',' << error << ',' << r.force_balance << '\n';
         }
       double worst_balance = 0;
       for (const Run &r : runs)
