@@ -103,12 +103,16 @@ foreach(module ${_modules})
   endif()
 endforeach()
 
+add_subdirectory(tests/common)
 foreach(module ${_modules})
   if(EXISTS ${PROJECT_SOURCE_DIR}/tests/${module}/CMakeLists.txt)
     add_subdirectory(tests/${module})
   endif()
 endforeach()
 
+# Benchmarks are not part of `all` (the test command builds only what the tests need):
+# `cmake --build build --target benchmarks` builds every one of them.
 if(EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
-  add_subdirectory(benchmarks)
+  add_custom_target(benchmarks)
+  add_subdirectory(benchmarks EXCLUDE_FROM_ALL)
 endif()
