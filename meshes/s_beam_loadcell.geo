@@ -124,4 +124,4 @@ Mesh.MeshSizeFromPoints = 0;
 Mesh.MeshSizeFromCurvature = 0;
 Mesh.MeshSizeMax = mesh_size;
 Mesh.ElementOrder = 1;
-Mesh.Algorithm3D = 10;  // HXT: fast, parallel Delaunay
+Mesh.Algorithm3D = 1;  // Delaunay: deterministic (HXT is parallel and gives a slightly different mesh each run)
