@@ -372,6 +372,12 @@ namespace seiche::fe
       condensed_matrix.compress(VectorOperation::add);
     }
 
+    preconditioner_ready = false;
+  }
+
+  template <int dim>
+  void ElasticityProblem<dim>::setup_preconditioner()
+  {
     TimerOutput::Scope t(timer, "preconditioner setup");
     // Near-null space for smoothed aggregation: the rigid-body modes evaluated at the support
     // points (ML's "pre-computed" null space).
@@ -418,6 +424,7 @@ namespace seiche::fe
     ml.set("null space: vectors", null_space.data());
     ml.set("null space: add default vectors", false);
     preconditioner.initialize(condensed_matrix, ml);
+    preconditioner_ready = true;
   }
 
   template <int dim>
@@ -718,6 +725,8 @@ namespace seiche::fe
     unsigned int   iterations = 0;
     if (rhs_norm > 0)
       {
+        if (!preconditioner_ready)
+          setup_preconditioner();
         TimerOutput::Scope t(timer, "CG solve");
         SolverControl control(settings.max_iterations, settings.relative_tolerance * rhs_norm);
         SolverCG<TrilinosVector> cg(control);

@@ -97,7 +97,9 @@ namespace seiche::fe
     void setup_system(const std::vector<Support>     &supports,
                       const std::vector<std::string> &rigid_coupling_surfaces);
 
-    /// Assemble the stiffness matrix (plain and condensed) and set up the AMG preconditioner.
+    /// Assemble the stiffness matrix (plain and condensed). The AMG preconditioner is set up on
+    /// the first iterative solve, so that users of the matrices alone (e.g. a direct
+    /// factorisation in the reduction) do not pay for it.
     void assemble_system();
 
     /// Assemble the consistent mass matrix (plain, unconstrained), e.g. for modal analysis.
@@ -191,6 +193,8 @@ namespace seiche::fe
     dealii::TrilinosWrappers::SparseMatrix  condensed_matrix;  ///< K with Dirichlet rows/columns
     dealii::TrilinosWrappers::SparseMatrix  mass_matrix;
     dealii::TrilinosWrappers::PreconditionAMG preconditioner;
+    bool                                    preconditioner_ready = false;
+    void                                    setup_preconditioner();
     std::vector<double>                     null_space; ///< rigid-body modes, column-major
 
     /// Unit rigid motions of every rigid coupling: solution fields and the wrenches they
