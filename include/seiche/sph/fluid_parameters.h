@@ -1,0 +1,62 @@
+// The physical and numerical constants of a WCSPH run (paper §3.1; DualSPHysics defaults in
+// shared/reference/notes.md). Plain data; validate() throws std::invalid_argument naming the
+// offending entry before any work is done.
+#pragma once
+
+#include <seiche/sph/kernels.h>
+
+#include <Eigen/Dense>
+
+namespace seiche::sph
+{
+  enum class DensityDiffusion
+  {
+    none,
+    molteni,  ///< Molteni and Colagrossi (2009), paper eq. 5 (with the 2δh factor restored)
+    fourtakas ///< Fourtakas et al. (2019): the hydrostatic density difference removed
+  };
+
+  struct FluidParameters
+  {
+    double particle_spacing = 0.004; ///< Δx (m)
+    /// h = coefh √dim Δx (DualSPHysics convention); kernel support 2h.
+    double smoothing_length_coefficient = 1.0;
+    KernelType kernel = KernelType::wendland;
+
+    double reference_density = 1000.; ///< ρ0 (kg/m³)
+    double speed_of_sound    = 20.;   ///< c0 (m/s)
+    double gamma             = 7.;
+
+    DensityDiffusion density_diffusion = DensityDiffusion::fourtakas;
+    double           delta             = 0.1;  ///< δ of the density diffusion term
+    double           alpha             = 0.01; ///< Monaghan artificial viscosity α
+
+    Eigen::Vector3d gravity = Eigen::Vector3d(0., 0., -9.81); ///< world, z up (m/s²)
+
+    /// dt = CFL · min(√(h/|a|max), h/(c_max + h ν_max)) (Monaghan and Kos 1999).
+    double cfl = 0.2;
+
+    /// 2-D runs are slices of this breadth (m): wall forces are multiplied by it.
+    double breadth = 1.;
+
+    /// Neighbour cells per kernel support: 1 (3^dim block of 2h cells) or 2 (5^dim of h).
+    unsigned int cells_per_support = 2;
+
+    /// Stability guards: the run stops when a fluid density leaves
+    /// [min_density_ratio, max_density_ratio] ρ0, when dt falls below
+    /// min_time_step_fraction × CFL h / c0, or when a fluid particle goes further than
+    /// penetration_tolerance × Δx beyond a wall's inner face.
+    double min_density_ratio      = 0.7;
+    double max_density_ratio      = 1.3;
+    double min_time_step_fraction = 1e-3;
+    double penetration_tolerance  = 0.5;
+
+    template <int dim>
+    double smoothing_length() const
+    {
+      return smoothing_length_coefficient * std::sqrt(double(dim)) * particle_spacing;
+    }
+
+    void validate() const;
+  };
+} // namespace seiche::sph

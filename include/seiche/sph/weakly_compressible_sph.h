@@ -1,0 +1,153 @@
+// Weakly compressible SPH (paper §3.1, eq. 3–7) of a fluid bounded by rigid wall bodies of DBC
+// particles, advanced by the symplectic scheme with a variable time step. Storage is a
+// structure of arrays re-sorted by cell every step; the pair loop works in float on positions
+// relative to the domain corner (pair distances, as DualSPHysics does) and runs over the
+// contiguous index ranges of the neighbour cells, branch-free, so that it vectorises.
+#pragma once
+
+#include <seiche/sph/cell_linked_list.h>
+#include <seiche/sph/dynamic_boundary_wall.h>
+#include <seiche/sph/fluid_parameters.h>
+#include <seiche/sph/tait_equation_of_state.h>
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+namespace seiche::sph
+{
+  /// Thrown by a stability guard: the simulated time and the reason. The state of the last
+  /// completed step is kept, so what was written stays valid.
+  class SimulationStopped : public std::runtime_error
+  {
+  public:
+    SimulationStopped(double time, const std::string &reason);
+    double time;
+    std::string reason;
+  };
+
+  template <int dim>
+  class WeaklyCompressibleSPH
+  {
+  public:
+    using Point = Eigen::Matrix<double, dim, 1>;
+
+    explicit WeaklyCompressibleSPH(const FluidParameters &parameters);
+
+    /// Fluid particles with their densities; every particle of mass `mass`.
+    void add_fluid(const std::vector<Point> &positions, const std::vector<double> &densities,
+                   double mass);
+
+    /// A wall body; returns its index. Densities are those of its particles at the start.
+    unsigned int add_wall_body(DynamicBoundaryWall<dim> body, const std::vector<double> &densities,
+                               double mass);
+
+    /// The fixed box (world frame) the particles must stay in; leaving it stops the run.
+    void set_domain(const Point &lower, const Point &upper);
+
+    /// Start at time t0: places the walls, sorts, evaluates the rates once.
+    void initialize(double t0 = 0.);
+
+    /// One symplectic step of at most max_dt; returns the step taken.
+    double step(double max_dt = 1e30);
+
+    /// Step until time t exactly (the last step shortened).
+    void advance_to(double t);
+
+    DynamicBoundaryWall<dim>       &body(unsigned int b) { return bodies[b]; }
+    const DynamicBoundaryWall<dim> &body(unsigned int b) const { return bodies[b]; }
+    unsigned int                    n_bodies() const { return bodies.size(); }
+
+    /// The coupling seam: the body's pose and velocity at the current time, held (constant
+    /// velocities) until the next call; the time-weighted wrench since the last reset (eq. 15).
+    void   set_body_state(unsigned int b, const RigidBodyState &s) { bodies[b].set_state(t, s); }
+    Wrench averaged_wrench(unsigned int b) const { return bodies[b].window().average(); }
+    void   reset_wrench_average(unsigned int b) { bodies[b].window().reset(); }
+
+    double        time() const { return t; }
+    double        last_time_step() const { return dt_last; }
+    unsigned long n_steps() const { return steps; }
+    std::size_t   n_particles() const { return rho.size(); }
+    std::size_t   n_fluid_particles() const { return n_fluid; }
+    /// Fluid–fluid and fluid–wall pairs within the support found by the last evaluation.
+    std::uint64_t n_interactions() const { return interactions; }
+
+    const FluidParameters     &parameters() const { return prm; }
+    const TaitEquationOfState &equation_of_state() const { return eos; }
+    double                     smoothing_length() const { return h; }
+    double                     kernel_value(double r) const;
+
+    // Particle i (current, cell-sorted order).
+    bool   is_fluid(std::size_t i) const { return body_of[i] < 0; }
+    int    body_index(std::size_t i) const { return body_of[i]; }
+    Point  position(std::size_t i) const;
+    Point  velocity(std::size_t i) const;
+    double density(std::size_t i) const { return rho[i]; }
+    double pressure(std::size_t i) const { return eos.pressure(rho[i]); }
+    double mass(std::size_t i) const { return m[i]; }
+    double total_fluid_mass() const;
+    /// Σ m v of the fluid and Σ m a (a with gravity) at the latest evaluation.
+    Point fluid_momentum() const;
+    Point fluid_momentum_rate() const;
+
+    /// Call f(j, r) for every fluid particle j within the kernel support of world point x.
+    template <class F>
+    void for_each_fluid_particle_near(const Point &x, F &&f) const
+    {
+      const double r_max2 = 4. * h * h;
+      cells.for_each_neighbour_range(cells.cell_containing(x.data()),
+                                     [&](const std::uint32_t b, const std::uint32_t e) {
+                                       for (std::uint32_t j = b; j < e; ++j)
+                                         if (body_of[j] < 0)
+                                           {
+                                             double r2 = 0;
+                                             for (int d = 0; d < dim; ++d)
+                                               r2 += (pos[d][j] - x[d]) * (pos[d][j] - x[d]);
+                                             if (r2 < r_max2)
+                                               f(j, std::sqrt(r2));
+                                           }
+                                     });
+    }
+
+  private:
+    void sort_particles();
+    void place_walls(double time);
+    void compute_rates();
+    template <class Kernel>
+    void compute_rates_with(const Kernel &kernel);
+    void   record_wrenches(double time, double dt);
+    double stable_time_step() const;
+    void   check_state() const;
+
+    FluidParameters     prm;
+    TaitEquationOfState eos;
+    double              h;
+
+    std::vector<DynamicBoundaryWall<dim>> bodies;
+    CellLinkedList<dim>                   cells;
+    std::array<double, dim>               domain_lower{}, domain_upper{};
+    bool                                  has_domain = false;
+
+    // Structure of arrays, cell-sorted. body_of: −1 fluid, else the wall body; wall_slot: the
+    // particle's index in its body's reference positions.
+    std::array<std::vector<double>, dim> pos, vel;
+    std::vector<double>                  rho;
+    std::vector<float>                   m;
+    std::vector<std::int32_t>            body_of, wall_slot;
+    std::size_t                          n_fluid = 0;
+
+    // State at the start of a step (symplectic predictor–corrector).
+    std::array<std::vector<double>, dim> pos0, vel0;
+    std::vector<double>                  rho0;
+
+    // Float copies for the pair loop and its results.
+    std::array<std::vector<float>, dim> fpos, fvel, acc;
+    std::vector<float> frho, fpress, fsound, ffluid, drho, visc_rate;
+
+    double        t = 0, dt_last = 0, dt_floor = 0;
+    unsigned long steps        = 0;
+    std::uint64_t interactions = 0;
+    bool          initialized  = false;
+  };
+} // namespace seiche::sph

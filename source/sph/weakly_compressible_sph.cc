@@ -1,0 +1,570 @@
+#include <seiche/sph/weakly_compressible_sph.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace seiche::sph
+{
+  namespace
+  {
+    std::string describe_stop(const double time, const std::string &reason)
+    {
+      std::ostringstream s;
+      s << "SPH run stopped at t = " << time << " s: " << reason;
+      return s.str();
+    }
+
+    template <class T>
+    void permute(std::vector<T> &v, const std::vector<std::uint32_t> &order, std::vector<T> &tmp)
+    {
+      tmp.resize(v.size());
+      for (std::size_t i = 0; i < v.size(); ++i)
+        tmp[i] = v[order[i]];
+      v.swap(tmp);
+    }
+  } // namespace
+
+  SimulationStopped::SimulationStopped(const double time, const std::string &reason)
+    : std::runtime_error(describe_stop(time, reason))
+    , time(time)
+    , reason(reason)
+  {}
+
+  template <int dim>
+  WeaklyCompressibleSPH<dim>::WeaklyCompressibleSPH(const FluidParameters &parameters)
+    : prm(parameters)
+    , eos(parameters.reference_density, parameters.speed_of_sound, parameters.gamma)
+    , h(parameters.smoothing_length<dim>())
+  {
+    prm.validate();
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::add_fluid(const std::vector<Point>  &positions,
+                                             const std::vector<double> &densities,
+                                             const double               mass)
+  {
+    if (positions.size() != densities.size())
+      throw std::invalid_argument("add_fluid: as many densities as positions are needed");
+    if (initialized)
+      throw std::logic_error("add_fluid: particles must be added before initialize()");
+    for (std::size_t i = 0; i < positions.size(); ++i)
+      {
+        for (int d = 0; d < dim; ++d)
+          {
+            pos[d].push_back(positions[i][d]);
+            vel[d].push_back(0.);
+          }
+        rho.push_back(densities[i]);
+        m.push_back(float(mass));
+        body_of.push_back(-1);
+        wall_slot.push_back(-1);
+      }
+    n_fluid += positions.size();
+  }
+
+  template <int dim>
+  unsigned int WeaklyCompressibleSPH<dim>::add_wall_body(DynamicBoundaryWall<dim>    wall,
+                                                         const std::vector<double> &densities,
+                                                         const double               mass)
+  {
+    if (wall.reference_positions().size() != densities.size())
+      throw std::invalid_argument("add_wall_body: as many densities as wall particles are needed");
+    if (initialized)
+      throw std::logic_error("add_wall_body: bodies must be added before initialize()");
+    const int b = int(bodies.size());
+    for (std::size_t k = 0; k < densities.size(); ++k)
+      {
+        for (int d = 0; d < dim; ++d)
+          {
+            pos[d].push_back(0.);
+            vel[d].push_back(0.);
+          }
+        rho.push_back(std::max(densities[k], prm.reference_density));
+        m.push_back(float(mass));
+        body_of.push_back(b);
+        wall_slot.push_back(std::int32_t(k));
+      }
+    bodies.push_back(std::move(wall));
+    return unsigned(b);
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::set_domain(const Point &lower, const Point &upper)
+  {
+    for (int d = 0; d < dim; ++d)
+      {
+        if (!(upper[d] > lower[d]))
+          throw std::invalid_argument("set_domain: the upper corner must exceed the lower one");
+        domain_lower[d] = lower[d];
+        domain_upper[d] = upper[d];
+      }
+    has_domain = true;
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::initialize(const double t0)
+  {
+    if (n_fluid == 0)
+      throw std::invalid_argument("WeaklyCompressibleSPH: no fluid particles");
+    t = t0;
+    place_walls(t);
+    if (!has_domain)
+      {
+        // The bounding box of the particles, grown by a quarter of its size.
+        for (int d = 0; d < dim; ++d)
+          {
+            const auto [lo, hi] = std::minmax_element(pos[d].begin(), pos[d].end());
+            const double margin = 0.25 * (*hi - *lo) + 4. * h;
+            domain_lower[d]     = *lo - margin;
+            domain_upper[d]     = *hi + margin;
+          }
+        has_domain = true;
+      }
+    cells.reinit(domain_lower, domain_upper, 2. * h, prm.cells_per_support);
+    dt_floor    = prm.min_time_step_fraction * prm.cfl * h / prm.speed_of_sound;
+    initialized = true;
+    check_state();
+    sort_particles();
+    compute_rates();
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::sort_particles()
+  {
+    std::array<const double *, dim> coords;
+    for (int d = 0; d < dim; ++d)
+      coords[d] = pos[d].data();
+    const std::size_t outside = cells.build(coords, rho.size());
+    if (outside > 0)
+      throw SimulationStopped(t, std::to_string(outside) +
+                                   " particle(s) left the domain box (particles excluded)");
+    const auto         &order = cells.order();
+    std::vector<double> tmp;
+    for (int d = 0; d < dim; ++d)
+      {
+        permute(pos[d], order, tmp);
+        permute(vel[d], order, tmp);
+      }
+    permute(rho, order, tmp);
+    std::vector<float> tmp_f;
+    permute(m, order, tmp_f);
+    std::vector<std::int32_t> tmp_i;
+    permute(body_of, order, tmp_i);
+    permute(wall_slot, order, tmp_i);
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::place_walls(const double time)
+  {
+    std::vector<RigidBodyState> states;
+    for (const auto &b : bodies)
+      states.push_back(b.state_at(time));
+    const std::size_t n = rho.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (body_of[i] >= 0)
+        {
+          const RigidBodyState &s = states[body_of[i]];
+          const Point           x = DynamicBoundaryWall<dim>::world_point(
+            s, bodies[body_of[i]].reference_positions()[wall_slot[i]]);
+          const Point v = DynamicBoundaryWall<dim>::world_velocity(s, x);
+          for (int d = 0; d < dim; ++d)
+            {
+              pos[d][i] = x[d];
+              vel[d][i] = v[d];
+            }
+        }
+  }
+
+  template <int dim>
+  double WeaklyCompressibleSPH<dim>::kernel_value(const double r) const
+  {
+    const float q = float(r / h);
+    return prm.kernel == KernelType::wendland ? WendlandKernel<dim>(h).value(q)
+                                              : CubicSplineKernel<dim>(h).value(q);
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::compute_rates()
+  {
+    const std::size_t n = rho.size();
+    for (int d = 0; d < dim; ++d)
+      {
+        fpos[d].resize(n);
+        fvel[d].resize(n);
+        acc[d].resize(n);
+      }
+    frho.resize(n);
+    fpress.resize(n);
+    fsound.resize(n);
+    ffluid.resize(n);
+    drho.resize(n);
+    visc_rate.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        for (int d = 0; d < dim; ++d)
+          {
+            fpos[d][i] = float(pos[d][i] - domain_lower[d]);
+            fvel[d][i] = float(vel[d][i]);
+          }
+        frho[i]   = float(rho[i]);
+        fpress[i] = float(eos.pressure(rho[i]));
+        fsound[i] = float(eos.sound_speed(rho[i]));
+        ffluid[i] = body_of[i] < 0 ? 1.f : 0.f;
+      }
+    if (prm.kernel == KernelType::wendland)
+      compute_rates_with(WendlandKernel<dim>(h));
+    else
+      compute_rates_with(CubicSplineKernel<dim>(h));
+  }
+
+  // The rates of particle i gathered over its neighbours j (no pair is shared between
+  // threads, so no atomics). Fluid i: continuity (eq. 5) with δ-SPH diffusion from fluid j,
+  // momentum (eq. 6) with Monaghan's artificial viscosity from all j. Wall i (DBC): continuity
+  // and the momentum sum from fluid j only; m_i a_i is then the force of the fluid on that
+  // wall particle, exactly opposite to the wall's force on the fluid (eq. 12).
+  template <int dim>
+  template <class Kernel>
+  void WeaklyCompressibleSPH<dim>::compute_rates_with(const Kernel &kernel)
+  {
+    const std::size_t n        = rho.size();
+    const float       support2 = float(4. * h * h);
+    const float       self_r2  = float(1e-12 * h * h);
+    const float       eta2     = float(0.01 * h * h);
+    const float       inv_h    = float(1. / h);
+    const float       hf       = float(h);
+    const float       alpha    = float(prm.alpha);
+    const float c0 = float(prm.speed_of_sound);
+    // Diffusion term −2δh c (m_j/ρ_j) ψ_ij (r_ij·∇W)/(r² + η²), ψ_ij = ρ_j − ρ_i (Molteni,
+    // c = c̄_ij) or ψ_ij = ρ_j − ρ_i − ρ^H_ji (Fourtakas, c = c0), with the hydrostatic
+    // difference linearised, ρ^H_ji = −ρ0 g·r_ij / c0² (its error is O((ρ0 g 2h / B)²)).
+    const float diffusion = prm.density_diffusion == DensityDiffusion::none ?
+                              0.f :
+                              float(-2. * prm.delta * h);
+    const float use_mean_sound =
+      prm.density_diffusion == DensityDiffusion::molteni ? 1.f : 0.f;
+    std::array<float, 3> hydro{0.f, 0.f, 0.f};
+    if (prm.density_diffusion == DensityDiffusion::fourtakas)
+      {
+        const Point g = from_3d<dim>(prm.gravity);
+        for (int d = 0; d < dim; ++d)
+          hydro[d] =
+            float(-prm.reference_density * g[d] / (prm.speed_of_sound * prm.speed_of_sound));
+      }
+
+    const float *X0 = fpos[0].data(), *X1 = fpos[1].data(),
+                *X2 = fpos[dim - 1].data();
+    const float *V0 = fvel[0].data(), *V1 = fvel[1].data(),
+                *V2 = fvel[dim - 1].data();
+    const float *R = frho.data(), *P = fpress.data(), *C = fsound.data(), *M = m.data(),
+                *FL = ffluid.data();
+
+    std::uint64_t count = 0;
+#pragma omp parallel for schedule(dynamic, 512) reduction(+ : count)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const float xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
+        const float vi0 = V0[i], vi1 = V1[i], vi2 = V2[i];
+        const float ri = R[i], pi = P[i], ci = C[i], fi = FL[i];
+        float       a0 = 0, a1 = 0, a2 = 0, dr = 0, vmax = 0;
+        unsigned    cnt = 0;
+        cells.for_each_neighbour_range(cells.cell_of(i), [&](const std::uint32_t begin,
+                                                             const std::uint32_t end) {
+          float    s0 = 0, s1 = 0, s2 = 0, sd = 0, sv = 0;
+          unsigned sc = 0;
+#pragma omp simd reduction(+ : s0, s1, s2, sd, sc) reduction(max : sv)
+          for (std::uint32_t j = begin; j < end; ++j)
+            {
+              const float d0 = xi0 - X0[j], d1 = xi1 - X1[j];
+              const float d2 = dim == 3 ? xi2 - X2[j] : 0.f;
+              const float r2 = d0 * d0 + d1 * d1 + d2 * d2;
+              const bool  in = r2 < support2 && r2 > self_r2;
+              const float fj = FL[j];
+              const float w  = fi > fj ? fi : fj; // 0 for wall–wall pairs
+              const float fac =
+                (in ? kernel.gradient_factor(std::sqrt(r2) * inv_h) : 0.f) * w;
+              const float e0 = vi0 - V0[j], e1 = vi1 - V1[j];
+              const float e2  = dim == 3 ? vi2 - V2[j] : 0.f;
+              const float dot = e0 * d0 + e1 * d1 + e2 * d2;
+              const float rj = R[j], mj = M[j];
+              const float inv_r2 = 1.f / (r2 + eta2);
+              const float cbar   = 0.5f * (ci + C[j]);
+              const float visc =
+                dot < 0.f ? -alpha * cbar * hf * dot * inv_r2 / (0.5f * (ri + rj)) : 0.f;
+              const float g = -mj * ((pi + P[j]) / (ri * rj) + visc) * fac;
+              s0 += g * d0;
+              s1 += g * d1;
+              s2 += g * d2;
+              const float psi = rj - ri - (hydro[0] * d0 + hydro[1] * d1 + hydro[2] * d2);
+              const float c   = use_mean_sound * cbar + (1.f - use_mean_sound) * c0;
+              sd += mj * fac * dot +
+                    fi * fj * diffusion * c * (mj / rj) * psi * fac * r2 * inv_r2;
+              const float vr = in && w > 0.f ? dot * inv_r2 : 0.f;
+              sv             = sv > vr ? sv : vr;
+              sc += in && w > 0.f ? 1u : 0u;
+            }
+          a0 += s0;
+          a1 += s1;
+          a2 += s2;
+          dr += sd;
+          vmax = vmax > sv ? vmax : sv;
+          cnt += sc;
+        });
+        acc[0][i] = a0;
+        acc[1][i] = a1;
+        if constexpr (dim == 3)
+          acc[2][i] = a2;
+        drho[i]      = dr;
+        visc_rate[i] = vmax;
+        count += cnt;
+      }
+    interactions = count;
+
+    const Point g = from_3d<dim>(prm.gravity);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (body_of[i] < 0)
+        for (int d = 0; d < dim; ++d)
+          acc[d][i] += float(g[d]);
+  }
+
+  template <int dim>
+  double WeaklyCompressibleSPH<dim>::stable_time_step() const
+  {
+    double a_max2 = 0, c_max = 0, visc_max = 0;
+    const std::size_t n = rho.size();
+#pragma omp parallel for reduction(max : a_max2, c_max, visc_max)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        if (body_of[i] < 0)
+          {
+            double a2 = 0;
+            for (int d = 0; d < dim; ++d)
+              a2 += double(acc[d][i]) * acc[d][i];
+            a_max2 = std::max(a_max2, a2);
+          }
+        c_max    = std::max(c_max, double(fsound[i]));
+        visc_max = std::max(visc_max, double(visc_rate[i]));
+      }
+    const double dt_force = a_max2 > 0 ? std::sqrt(h / std::sqrt(a_max2)) : 1e30;
+    const double dt_cv    = h / (c_max + h * visc_max);
+    return prm.cfl * std::min(dt_force, dt_cv);
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::record_wrenches(const double time, const double dt)
+  {
+    const double breadth = dim == 2 ? prm.breadth : 1.;
+    std::vector<Wrench>          w(bodies.size());
+    std::vector<Eigen::Vector3d> origin;
+    for (const auto &b : bodies)
+      origin.push_back(b.state_at(time).position);
+    const std::size_t n = rho.size();
+    for (std::size_t i = 0; i < n; ++i)
+      if (body_of[i] >= 0)
+        {
+          Point f, x;
+          for (int d = 0; d < dim; ++d)
+            {
+              f[d] = double(m[i]) * acc[d][i] * breadth;
+              x[d] = pos[d][i];
+            }
+          const Eigen::Vector3d f3 = to_3d<dim>(f);
+          w[body_of[i]].force += f3;
+          w[body_of[i]].moment += (to_3d<dim>(x) - origin[body_of[i]]).cross(f3);
+        }
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      bodies[b].record_wrench(w[b], dt);
+  }
+
+  template <int dim>
+  double WeaklyCompressibleSPH<dim>::step(const double max_dt)
+  {
+    if (!initialized)
+      throw std::logic_error("WeaklyCompressibleSPH::step: call initialize() first");
+    const double dt_stable = stable_time_step();
+    if (!(dt_stable >= dt_floor))
+      throw SimulationStopped(t, "time step collapsed to " + std::to_string(dt_stable) +
+                                   " s (below " + std::to_string(dt_floor) + " s)");
+    const double dt = std::min(dt_stable, max_dt);
+    const double rho_wall_min = prm.reference_density;
+    const std::size_t n = rho.size();
+    pos0 = pos;
+    vel0 = vel;
+    rho0 = rho;
+
+    // Predictor: half a step with the rates at t.
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const double r = rho0[i] + 0.5 * dt * drho[i];
+        if (body_of[i] < 0)
+          {
+            rho[i] = r;
+            for (int d = 0; d < dim; ++d)
+              {
+                pos[d][i] = pos0[d][i] + 0.5 * dt * vel0[d][i];
+                vel[d][i] = vel0[d][i] + 0.5 * dt * acc[d][i];
+              }
+          }
+        else
+          rho[i] = std::max(r, rho_wall_min);
+      }
+    place_walls(t + 0.5 * dt);
+    compute_rates();
+    record_wrenches(t + 0.5 * dt, dt);
+
+    // Corrector with the rates at t + dt/2 (Monaghan 2005; density as in DualSPHysics).
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const double eps = -drho[i] / rho[i] * dt;
+        const double r   = rho0[i] * (2. - eps) / (2. + eps);
+        if (body_of[i] < 0)
+          {
+            rho[i] = r;
+            for (int d = 0; d < dim; ++d)
+              {
+                vel[d][i] = vel0[d][i] + dt * acc[d][i];
+                pos[d][i] = pos0[d][i] + 0.5 * dt * (vel[d][i] + vel0[d][i]);
+              }
+          }
+        else
+          rho[i] = std::max(r, rho_wall_min);
+      }
+    t += dt;
+    dt_last = dt;
+    ++steps;
+    place_walls(t);
+    check_state();
+    sort_particles();
+    compute_rates();
+    return dt;
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::advance_to(const double t_end)
+  {
+    // Steps shorter than this are merged into the previous one rather than taken alone.
+    const double tiny = 1e-9 * std::max(1., std::abs(t_end));
+    while (t < t_end - tiny)
+      {
+        const double remaining = t_end - t;
+        const double dt        = stable_time_step();
+        // Avoid a sliver of a step at the end: split the last two evenly.
+        const double limit = remaining <= dt ? remaining : (remaining < 2. * dt ? 0.5 * remaining : dt);
+        step(limit);
+      }
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::check_state() const
+  {
+    const std::size_t n = rho.size();
+    const double      rho_lo = prm.min_density_ratio * prm.reference_density;
+    const double      rho_hi = prm.max_density_ratio * prm.reference_density;
+    const double      tol    = prm.penetration_tolerance * prm.particle_spacing;
+    std::vector<RigidBodyState> states;
+    for (const auto &b : bodies)
+      states.push_back(b.state_at(t));
+
+    std::size_t bad_value = n, bad_density = n, penetrated = n;
+#pragma omp parallel for reduction(min : bad_value, bad_density, penetrated)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        Point x;
+        bool  finite = std::isfinite(rho[i]);
+        for (int d = 0; d < dim; ++d)
+          {
+            x[d]   = pos[d][i];
+            finite = finite && std::isfinite(pos[d][i]) && std::isfinite(vel[d][i]);
+          }
+        if (!finite)
+          bad_value = std::min(bad_value, i);
+        if (body_of[i] >= 0)
+          continue;
+        if (finite && (rho[i] < rho_lo || rho[i] > rho_hi))
+          bad_density = std::min(bad_density, i);
+        for (std::size_t b = 0; b < bodies.size(); ++b)
+          if (const auto &box = bodies[b].containment_box())
+            {
+              const Point y = DynamicBoundaryWall<dim>::body_point(states[b], x);
+              if ((y.array() < box->min().array() - tol).any() ||
+                  (y.array() > box->max().array() + tol).any())
+                penetrated = std::min(penetrated, i);
+            }
+      }
+    const auto where = [&](const std::size_t i) {
+      std::ostringstream s;
+      s << "particle at (";
+      for (int d = 0; d < dim; ++d)
+        s << (d ? ", " : "") << pos[d][i];
+      s << ") m";
+      return s.str();
+    };
+    if (bad_value < n)
+      throw SimulationStopped(t, "NaN or infinite state, " + where(bad_value));
+    if (bad_density < n)
+      throw SimulationStopped(t, "fluid density " + std::to_string(rho[bad_density]) +
+                                   " kg/m^3 outside the band [" + std::to_string(rho_lo) + ", " +
+                                   std::to_string(rho_hi) + "], " + where(bad_density));
+    if (penetrated < n)
+      throw SimulationStopped(t, "fluid particle penetrated a wall, " + where(penetrated));
+  }
+
+  template <int dim>
+  auto WeaklyCompressibleSPH<dim>::position(const std::size_t i) const -> Point
+  {
+    Point x;
+    for (int d = 0; d < dim; ++d)
+      x[d] = pos[d][i];
+    return x;
+  }
+
+  template <int dim>
+  auto WeaklyCompressibleSPH<dim>::velocity(const std::size_t i) const -> Point
+  {
+    Point v;
+    for (int d = 0; d < dim; ++d)
+      v[d] = vel[d][i];
+    return v;
+  }
+
+  template <int dim>
+  double WeaklyCompressibleSPH<dim>::total_fluid_mass() const
+  {
+    double s = 0;
+    for (std::size_t i = 0; i < rho.size(); ++i)
+      if (body_of[i] < 0)
+        s += m[i];
+    return s;
+  }
+
+  template <int dim>
+  auto WeaklyCompressibleSPH<dim>::fluid_momentum() const -> Point
+  {
+    Point p = Point::Zero();
+    for (std::size_t i = 0; i < rho.size(); ++i)
+      if (body_of[i] < 0)
+        for (int d = 0; d < dim; ++d)
+          p[d] += m[i] * vel[d][i];
+    return p;
+  }
+
+  template <int dim>
+  auto WeaklyCompressibleSPH<dim>::fluid_momentum_rate() const -> Point
+  {
+    Point p = Point::Zero();
+    for (std::size_t i = 0; i < rho.size(); ++i)
+      if (body_of[i] < 0)
+        for (int d = 0; d < dim; ++d)
+          p[d] += double(m[i]) * acc[d][i];
+    return p;
+  }
+
+  template class WeaklyCompressibleSPH<2>;
+  template class WeaklyCompressibleSPH<3>;
+} // namespace seiche::sph

@@ -1,0 +1,2 @@
+add_executable(sph_dam_break_smoke dam_break_smoke.cc)
+target_link_libraries(sph_dam_break_smoke PRIVATE seiche_sph)

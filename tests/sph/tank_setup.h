@@ -1,0 +1,34 @@
+// Shared by the SPH tests: a fluid in a fixed or moving rectangular tank, ready to run.
+#pragma once
+
+#include <seiche/sph/tank_particles.h>
+#include <seiche/sph/weakly_compressible_sph.h>
+
+#include <functional>
+#include <memory>
+
+namespace seiche::sph::testing
+{
+  template <int dim>
+  std::unique_ptr<WeaklyCompressibleSPH<dim>>
+  make_tank_simulation(const FluidParameters &prm, const RectangularTank &tank,
+                       const std::function<bool(const Eigen::Matrix<double, dim, 1> &)> &is_fluid,
+                       const RigidBodyState &initial = RigidBodyState(),
+                       const double          domain_margin = 0.1)
+  {
+    const TankParticles<dim> particles = generate_tank_particles<dim>(tank, prm, is_fluid);
+    auto sph = std::make_unique<WeaklyCompressibleSPH<dim>>(prm);
+    std::vector<Eigen::Matrix<double, dim, 1>> fluid;
+    for (const auto &p : particles.fluid_positions)
+      fluid.push_back(DynamicBoundaryWall<dim>::world_point(initial, p));
+    sph->add_fluid(fluid, particles.fluid_densities, particles.particle_mass);
+    DynamicBoundaryWall<dim> wall("tank", particles.wall_positions, initial);
+    wall.set_containment(particles.inner_box);
+    sph->add_wall_body(std::move(wall), particles.wall_densities, particles.particle_mass);
+    Eigen::Matrix<double, dim, 1> lo = particles.inner_box.min(), hi = particles.inner_box.max();
+    lo.array() -= domain_margin;
+    hi.array() += domain_margin;
+    sph->set_domain(lo + from_3d<dim>(initial.position), hi + from_3d<dim>(initial.position));
+    return sph;
+  }
+} // namespace seiche::sph::testing
