@@ -25,6 +25,19 @@ namespace seiche::sph
       check(breadth, "breadth");
   }
 
+  void RectangularTank::require_inside(const Eigen::Vector3d &p, const std::string &what,
+                                       const int dim) const
+  {
+    const bool inside = std::abs(p[0]) < 0.5 * length && p[2] > 0 && p[2] < height &&
+                        (dim == 2 || std::abs(p[1]) < 0.5 * breadth);
+    if (!inside)
+      throw std::invalid_argument(what + " at (" + std::to_string(p[0]) + ", " +
+                                  std::to_string(p[1]) + ", " + std::to_string(p[2]) +
+                                  ") m lies outside the tank (x in ±" +
+                                  std::to_string(0.5 * length) + ", z in (0, " +
+                                  std::to_string(height) + ") m)");
+  }
+
   template <int dim>
   TankParticles<dim>
   generate_tank_particles(const RectangularTank &tank, const FluidParameters &prm,

@@ -7,7 +7,7 @@
 #include <functional>
 #include <memory>
 
-namespace seiche::sph::testing
+namespace seiche::sph::test_support
 {
   template <int dim>
   std::unique_ptr<WeaklyCompressibleSPH<dim>>
@@ -31,4 +31,4 @@ namespace seiche::sph::testing
     sph->set_domain(lo + from_3d<dim>(initial.position), hi + from_3d<dim>(initial.position));
     return sph;
   }
-} // namespace seiche::sph::testing
+} // namespace seiche::sph::test_support

@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace seiche::sph
@@ -24,6 +25,10 @@ namespace seiche::sph
 
     /// Throws std::invalid_argument when Δx does not fit at least 4 particles along each side.
     void validate(double particle_spacing, int dim) const;
+
+    /// Throws std::invalid_argument naming `what` when the tank-frame point p (x, y, z) is not
+    /// inside the tank (y is not checked for a 2-D slice).
+    void require_inside(const Eigen::Vector3d &p, const std::string &what, int dim) const;
   };
 
   template <int dim>

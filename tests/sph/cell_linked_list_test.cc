@@ -1,0 +1,75 @@
+// The cell-linked list finds exactly the pairs a brute-force search finds.
+#include <seiche/sph/cell_linked_list.h>
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+using namespace seiche::sph;
+
+template <int dim>
+void check_neighbours(const unsigned int cells_per_support)
+{
+  const double       support = 0.1;
+  const std::size_t  n       = 600;
+  std::mt19937       rng(7);
+  std::uniform_real_distribution<double> u(0., 0.5);
+  std::array<std::vector<double>, dim> x;
+  for (int d = 0; d < dim; ++d)
+    for (std::size_t i = 0; i < n; ++i)
+      x[d].push_back(u(rng));
+  std::array<double, dim> lo, hi;
+  lo.fill(0.);
+  hi.fill(0.5);
+  CellLinkedList<dim> cells;
+  cells.reinit(lo, hi, support, cells_per_support);
+  std::array<const double *, dim> c;
+  for (int d = 0; d < dim; ++d)
+    c[d] = x[d].data();
+  ASSERT_EQ(cells.build(c, n), 0u);
+  const auto &order = cells.order();
+  std::set<std::pair<std::uint32_t, std::uint32_t>> found, expected;
+  for (std::size_t i = 0; i < n; ++i)
+    cells.for_each_neighbour_range(cells.cell_of(i), [&](std::uint32_t b, std::uint32_t e) {
+      for (std::uint32_t j = b; j < e; ++j)
+        {
+          double r2 = 0;
+          for (int d = 0; d < dim; ++d)
+            r2 += std::pow(x[d][order[i]] - x[d][order[j]], 2);
+          if (j != i && r2 < support * support)
+            found.emplace(order[i], order[j]);
+        }
+    });
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      {
+        double r2 = 0;
+        for (int d = 0; d < dim; ++d)
+          r2 += std::pow(x[d][i] - x[d][j], 2);
+        if (j != i && r2 < support * support)
+          expected.emplace(i, j);
+      }
+  EXPECT_GT(expected.size(), n);
+  EXPECT_EQ(found, expected);
+}
+
+TEST(CellLinkedList, FindsAllPairs2D)
+{
+  check_neighbours<2>(1);
+  check_neighbours<2>(2);
+}
+
+TEST(CellLinkedList, FindsAllPairs3D)
+{
+  check_neighbours<3>(1);
+  check_neighbours<3>(2);
+}
+
+TEST(CellLinkedList, ReportsParticlesOutsideTheDomain)
+{
+  CellLinkedList<2> cells;
+  cells.reinit({0., 0.}, {1., 1.}, 0.1, 1);
+  const std::vector<double> x = {0.5, 1.5}, z = {0.5, 0.5};
+  EXPECT_EQ(cells.build({x.data(), z.data()}, 2), 1u);
+}

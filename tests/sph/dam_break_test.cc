@@ -1,0 +1,57 @@
+// 2-D dam break against Martin and Moyce (1952), validation.md §3: surge front Z = x/a against
+// T = t √(2g/a) for a square column a × a against the left wall of a closed tank 6a × 2a.
+//
+// Bound: mean |ΔZ| over the table below 0.15 at a/Δx = 20 and below 0.10 at a/Δx = 40, the
+// finer one closer. WCSPH runs ahead of the experiment early (the gate was not removed
+// instantly; a few tenths of Z in published WCSPH comparisons), and a coarse front lags once
+// the tongue is a few particles thick, so ~4 % of the 3 a travel is what a correct code reaches.
+#include <seiche/sph/probes.h>
+
+#include <gtest/gtest.h>
+
+#include "tank_setup.h"
+
+using namespace seiche::sph;
+
+namespace
+{
+  double mean_front_error(const double particles_per_side)
+  {
+    const double a = 2.25 * 0.0254, g = 9.81;
+    FluidParameters prm;
+    prm.particle_spacing = a / particles_per_side;
+    prm.speed_of_sound   = 10. * std::sqrt(g * a);
+    RectangularTank tank;
+    tank.length = 6. * a;
+    tank.height = 2. * a;
+    const double wall = -0.5 * tank.length;
+    auto sph = test_support::make_tank_simulation<2>(prm, tank, [&](const Eigen::Vector2d &p) {
+      return p[0] < wall + a && p[1] < a;
+    });
+    sph->initialize(0.);
+    const double T[] = {0.41, 0.84, 1.19, 1.43, 1.63, 1.83, 1.98, 2.20,
+                        2.32, 2.51, 2.65, 2.83, 2.98, 3.11, 3.33};
+    const double Z[] = {1.11, 1.22, 1.44, 1.67, 1.89, 2.11, 2.33, 2.56,
+                        2.78, 3.00, 3.22, 3.44, 3.67, 3.89, 4.11};
+    double error = 0;
+    for (int k = 0; k < 15; ++k)
+      {
+        sph->advance_to(T[k] * std::sqrt(a / (2. * g)));
+        const double z = surge_front_position(*sph, 0, wall) / a;
+        error += std::abs(z - Z[k]) / 15.;
+        std::cout << "a/dx = " << particles_per_side << "  T = " << T[k] << "  Z = " << z
+                  << "  Martin-Moyce " << Z[k] << "\n";
+      }
+    std::cout << "a/dx = " << particles_per_side << ": mean |dZ| = " << error << "\n";
+    return error;
+  }
+} // namespace
+
+TEST(DamBreak, FrontMatchesMartinMoyce)
+{
+  const double coarse = mean_front_error(20);
+  const double fine   = mean_front_error(40);
+  EXPECT_LT(coarse, 0.15);
+  EXPECT_LT(fine, 0.10);
+  EXPECT_LT(fine, coarse);
+}
