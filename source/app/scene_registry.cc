@@ -12,6 +12,15 @@ namespace seiche::app
        "linear-elastic FE model of the S-beam load cell (or any gmsh mesh) under load cases, "
        "with mesh-convergence series and a yield-margin report",
        &create_load_cell_static_scene},
+      {"sph dam break 2d",
+       "2-D WCSPH dam break (Martin and Moyce): surge front against time",
+       &create_sph_dam_break_scene},
+      {"sph sloshing prescribed 2d",
+       "2-D WCSPH slice of the reference tank under a prescribed sway: P1, P2, tank force",
+       &create_sph_sloshing_prescribed_2d_scene},
+      {"sph sloshing prescribed 3d",
+       "3-D WCSPH reference tank under a prescribed sway: P1, P2, tank force",
+       &create_sph_sloshing_prescribed_3d_scene},
     };
     return scenes;
   }

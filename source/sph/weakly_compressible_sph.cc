@@ -8,6 +8,10 @@ namespace seiche::sph
 {
   namespace
   {
+    // Below this many particles a step is too short to share between threads: the fork and
+    // the barriers would cost more than they save.
+    constexpr std::size_t parallel_threshold = 4000;
+
     std::string describe_stop(const double time, const std::string &reason)
     {
       std::ostringstream s;
@@ -162,7 +166,7 @@ namespace seiche::sph
     for (const auto &b : bodies)
       states.push_back(b.state_at(time));
     const std::size_t n = rho.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
       if (body_of[i] >= 0)
         {
@@ -202,7 +206,7 @@ namespace seiche::sph
     ffluid.resize(n);
     drho.resize(n);
     visc_rate.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
       {
         for (int d = 0; d < dim; ++d)
@@ -263,7 +267,7 @@ namespace seiche::sph
                 *FL = ffluid.data();
 
     std::uint64_t count = 0;
-#pragma omp parallel for schedule(dynamic, 512) reduction(+ : count)
+#pragma omp parallel for schedule(dynamic, 512) reduction(+ : count) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
       {
         const float xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
@@ -324,7 +328,7 @@ namespace seiche::sph
     interactions = count;
 
     const Point g = from_3d<dim>(prm.gravity);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
       if (body_of[i] < 0)
         for (int d = 0; d < dim; ++d)
@@ -336,7 +340,7 @@ namespace seiche::sph
   {
     double a_max2 = 0, c_max = 0, visc_max = 0;
     const std::size_t n = rho.size();
-#pragma omp parallel for reduction(max : a_max2, c_max, visc_max)
+#pragma omp parallel for reduction(max : a_max2, c_max, visc_max) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
       {
         if (body_of[i] < 0)
@@ -397,7 +401,7 @@ namespace seiche::sph
     rho0 = rho;
 
     // Predictor: half a step with the rates at t.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
       {
         const double r = rho0[i] + 0.5 * dt * drho[i];
@@ -418,7 +422,7 @@ namespace seiche::sph
     record_wrenches(t + 0.5 * dt, dt);
 
     // Corrector with the rates at t + dt/2 (Monaghan 2005; density as in DualSPHysics).
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
       {
         const double eps = -drho[i] / rho[i] * dt;
@@ -472,7 +476,7 @@ namespace seiche::sph
       states.push_back(b.state_at(t));
 
     std::size_t bad_value = n, bad_density = n, penetrated = n;
-#pragma omp parallel for reduction(min : bad_value, bad_density, penetrated)
+#pragma omp parallel for reduction(min : bad_value, bad_density, penetrated) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
       {
         Point x;

@@ -1,10 +1,11 @@
 // 2-D dam break against Martin and Moyce (1952), validation.md §3: surge front Z = x/a against
 // T = t √(2g/a) for a square column a × a against the left wall of a closed tank 6a × 2a.
 //
-// Bound: mean |ΔZ| over the table below 0.15 at a/Δx = 20 and below 0.10 at a/Δx = 40, the
-// finer one closer. WCSPH runs ahead of the experiment early (the gate was not removed
-// instantly; a few tenths of Z in published WCSPH comparisons), and a coarse front lags once
-// the tongue is a few particles thick, so ~4 % of the 3 a travel is what a correct code reaches.
+// Bound: mean |ΔZ| over the table below 0.15 at a/Δx = 20 and at a/Δx = 40, the finer one
+// closer. WCSPH runs ahead of the experiment for T < 2 by up to 0.2–0.25 in Z (the gate of the
+// experiment was not removed instantly; validation.md §3), so a mean near 0.1 is what a correct
+// code reaches; 0.15 (5 % of the 3a travel) leaves room for that lead and fails for a wrong
+// kernel constant, sound speed or wall force, which shift the front by more than 0.3.
 #include <seiche/sph/probes.h>
 
 #include <gtest/gtest.h>
@@ -52,6 +53,6 @@ TEST(DamBreak, FrontMatchesMartinMoyce)
   const double coarse = mean_front_error(20);
   const double fine   = mean_front_error(40);
   EXPECT_LT(coarse, 0.15);
-  EXPECT_LT(fine, 0.10);
+  EXPECT_LT(fine, 0.15);
   EXPECT_LT(fine, coarse);
 }

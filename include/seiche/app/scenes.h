@@ -6,4 +6,7 @@
 namespace seiche::app
 {
   std::unique_ptr<Scene> create_load_cell_static_scene();
+  std::unique_ptr<Scene> create_sph_dam_break_scene();
+  std::unique_ptr<Scene> create_sph_sloshing_prescribed_2d_scene();
+  std::unique_ptr<Scene> create_sph_sloshing_prescribed_3d_scene();
 } // namespace seiche::app

@@ -1,0 +1,265 @@
+#include <seiche/io/point_cloud_vtu.h>
+#include <seiche/io/progress_display.h>
+
+#include "sph_scene_common.h"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace seiche::app::sph_scene
+{
+  using dealii::Patterns::Anything;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::Selection;
+
+  void bad_parameter(const std::string &entry, const std::string &expected,
+                     const std::string &got)
+  {
+    throw std::invalid_argument("parameter '" + entry + "' must be " + expected + " (got " +
+                                got + ")");
+  }
+
+  void declare_fluid_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Fluid");
+    prm.declare_entry("Particle spacing", "0.004", Double(),
+                      "Initial particle spacing dx (m): the resolution.");
+    prm.declare_entry("Smoothing length coefficient", "1.0", Double(),
+                      "h = coefficient * sqrt(dim) * dx (DualSPHysics coefh).");
+    prm.declare_entry("Kernel", "wendland", Selection("wendland|cubic spline"),
+                      "Wendland quintic C2 (the paper's) or the cubic spline.");
+    prm.declare_entry("Reference density", "1000", Double(), "rho0 (kg/m^3).");
+    prm.declare_entry("Speed of sound", "auto", Anything(),
+                      "c0 in m/s, or `auto` for Speed of sound coefficient * sqrt(g d) with d "
+                      "the water depth.");
+    prm.declare_entry("Speed of sound coefficient", "10", Double(),
+                      "Multiple of sqrt(g d) used when Speed of sound = auto.");
+    prm.declare_entry("Density diffusion", "fourtakas", Selection("fourtakas|molteni|none"),
+                      "delta-SPH term of the continuity equation: Fourtakas (keeps "
+                      "hydrostatics), Molteni-Colagrossi (paper eq. 5) or none.");
+    prm.declare_entry("Delta", "0.1", Double(), "delta of the density diffusion term.");
+    prm.declare_entry("Artificial viscosity", "0.01", Double(), "Monaghan's alpha.");
+    prm.declare_entry("CFL", "0.2", Double(),
+                      "dt = CFL * min(sqrt(h/|a|max), h/(c_max + h nu_max)).");
+    prm.declare_entry("Cells per support", "2", Integer(1, 2),
+                      "Neighbour cells per kernel support 2h: 1 (3^dim block) or 2 (5^dim).");
+    prm.declare_entry("Minimum density ratio", "0.7", Double(),
+                      "Stability guard: stop when a fluid density falls below this * rho0.");
+    prm.declare_entry("Maximum density ratio", "1.3", Double(),
+                      "Stability guard: stop when a fluid density exceeds this * rho0.");
+    prm.declare_entry("Minimum time step fraction", "1e-3", Double(),
+                      "Stability guard: stop when dt < this * CFL h / c0.");
+    prm.declare_entry("Penetration tolerance", "0.5", Double(),
+                      "Stability guard: stop when a fluid particle is this many dx beyond a "
+                      "wall's inner face.");
+    prm.leave_subsection();
+  }
+
+  sph::FluidParameters parse_fluid_parameters(dealii::ParameterHandler &prm, const double depth)
+  {
+    sph::FluidParameters p;
+    prm.enter_subsection("Fluid");
+    p.particle_spacing             = prm.get_double("Particle spacing");
+    p.smoothing_length_coefficient = prm.get_double("Smoothing length coefficient");
+    p.kernel = prm.get("Kernel") == "wendland" ? sph::KernelType::wendland :
+                                                 sph::KernelType::cubic_spline;
+    p.reference_density = prm.get_double("Reference density");
+    const std::string c0 = prm.get("Speed of sound");
+    const double coefficient = prm.get_double("Speed of sound coefficient");
+    if (c0 == "auto")
+      {
+        if (!(coefficient > 0))
+          bad_parameter("Fluid/Speed of sound coefficient", "positive", std::to_string(coefficient));
+        p.speed_of_sound = coefficient * std::sqrt(9.81 * depth);
+      }
+    else
+      {
+        std::size_t used = 0;
+        double      v    = 0;
+        try
+          {
+            v = std::stod(c0, &used);
+          }
+        catch (const std::exception &)
+          {
+            used = 0;
+          }
+        if (used != c0.size() || !(v > 0))
+          bad_parameter("Fluid/Speed of sound", "a positive speed in m/s or `auto`", c0);
+        p.speed_of_sound = v;
+      }
+    const std::string diffusion = prm.get("Density diffusion");
+    p.density_diffusion = diffusion == "fourtakas" ? sph::DensityDiffusion::fourtakas :
+                          diffusion == "molteni"   ? sph::DensityDiffusion::molteni :
+                                                     sph::DensityDiffusion::none;
+    p.delta                  = prm.get_double("Delta");
+    p.alpha                  = prm.get_double("Artificial viscosity");
+    p.cfl                    = prm.get_double("CFL");
+    p.cells_per_support      = unsigned(prm.get_integer("Cells per support"));
+    p.min_density_ratio      = prm.get_double("Minimum density ratio");
+    p.max_density_ratio      = prm.get_double("Maximum density ratio");
+    p.min_time_step_fraction = prm.get_double("Minimum time step fraction");
+    p.penetration_tolerance  = prm.get_double("Penetration tolerance");
+    prm.leave_subsection();
+    try
+      {
+        p.validate();
+      }
+    catch (const std::invalid_argument &e)
+      {
+        throw std::invalid_argument(std::string("subsection Fluid: ") + e.what());
+      }
+    return p;
+  }
+
+  void declare_output_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    prm.declare_entry("Probe interval", "0.001", Double(),
+                      "Uniform sampling interval of probes.csv, tank_force.csv, ... (s); the "
+                      "force rows are eq. 15 averages over each interval.");
+    prm.declare_entry("Particle output interval", "0.05", Double(),
+                      "Simulated time between particle VTU files (s); 0 writes none.");
+    prm.leave_subsection();
+  }
+
+  OutputSettings parse_output_parameters(dealii::ParameterHandler &prm)
+  {
+    OutputSettings o;
+    prm.enter_subsection("Output");
+    o.probe_interval    = prm.get_double("Probe interval");
+    o.particle_interval = prm.get_double("Particle output interval");
+    prm.leave_subsection();
+    if (!(o.probe_interval > 0))
+      bad_parameter("Output/Probe interval", "positive", std::to_string(o.probe_interval));
+    if (!(o.particle_interval >= 0))
+      bad_parameter("Output/Particle output interval", "zero or positive",
+                    std::to_string(o.particle_interval));
+    return o;
+  }
+
+  namespace
+  {
+    template <int dim>
+    void write_particles(const sph::WeaklyCompressibleSPH<dim> &sph,
+                         const std::filesystem::path &file)
+    {
+      io::PointCloud cloud;
+      io::PointCloud::ScalarField p{"pressure", {}}, rho{"density", {}}, type{"type", {}};
+      io::PointCloud::VectorField v{"velocity", {}};
+      for (std::size_t i = 0; i < sph.n_particles(); ++i)
+        {
+          const Eigen::Vector3d x = sph::to_3d<dim>(sph.position(i));
+          const Eigen::Vector3d u = sph::to_3d<dim>(sph.velocity(i));
+          cloud.positions.push_back({x[0], x[1], x[2]});
+          v.values.push_back({u[0], u[1], u[2]});
+          p.values.push_back(sph.pressure(i));
+          rho.values.push_back(sph.density(i));
+          type.values.push_back(sph.is_fluid(i) ? 0. : 1. + sph.body_index(i));
+        }
+      cloud.scalars = {p, rho, type};
+      cloud.vectors = {v};
+      io::write_point_cloud_vtu(file, cloud);
+    }
+  } // namespace
+
+  template <int dim>
+  LoopResult run_time_loop(sph::WeaklyCompressibleSPH<dim> &sph, const double t_end,
+                           const OutputSettings &output, const RunContext &context,
+                           const std::string &label, const std::function<void(double)> &sample)
+  {
+    LoopResult result;
+    const std::filesystem::path particle_dir = context.output_directory / "particles";
+    std::unique_ptr<io::PvdCollection> pvd;
+    if (output.particle_interval > 0)
+      {
+        std::filesystem::create_directories(particle_dir);
+        pvd = std::make_unique<io::PvdCollection>(context.output_directory / "particles.pvd");
+      }
+    const auto n_samples = static_cast<long>(std::floor(t_end / output.probe_interval + 1e-9));
+    const long samples_per_vtu =
+      output.particle_interval > 0 ?
+        std::max(1L, std::lround(output.particle_interval / output.probe_interval)) :
+        0;
+    io::ProgressDisplay progress(label, sph.time(), t_end);
+    const auto          start = std::chrono::steady_clock::now();
+    try
+      {
+        long vtu_count = 0;
+        for (long k = 0; k <= n_samples; ++k)
+          {
+            const double t = k * output.probe_interval;
+            if (t > sph.time())
+              sph.advance_to(t);
+            sample(t);
+            if (samples_per_vtu > 0 && k % samples_per_vtu == 0)
+              {
+                std::ostringstream name;
+                name << "particles_" << std::setw(5) << std::setfill('0') << vtu_count++ << ".vtu";
+                write_particles(sph, particle_dir / name.str());
+                pvd->add(t, particle_dir / name.str());
+              }
+            progress.update(sph.time(), sph.n_steps(), sph.last_time_step());
+          }
+      }
+    catch (const sph::SimulationStopped &stop)
+      {
+        result.completed   = false;
+        result.stop_reason = stop.reason;
+        result.stop_time_s = stop.time;
+        std::cerr << "\n" << stop.what() << std::endl;
+      }
+    result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    progress.finish(sph.time(), sph.n_steps());
+    return result;
+  }
+
+  template <int dim>
+  nlohmann::json common_summary(const sph::WeaklyCompressibleSPH<dim> &sph,
+                                const LoopResult &loop)
+  {
+    nlohmann::json j;
+    j["dimension"]           = dim;
+    j["n_particles"]         = sph.n_particles();
+    j["n_fluid_particles"]   = sph.n_fluid_particles();
+    j["n_steps"]             = sph.n_steps();
+    j["simulated_time_s"]    = sph.time();
+    j["wall_time_s"]         = loop.wall_time_s;
+    j["particle_steps_per_s"] =
+      loop.wall_time_s > 0 ? double(sph.n_particles()) * double(sph.n_steps()) / loop.wall_time_s :
+                             0.;
+    j["threads"]             = omp_get_max_threads();
+    j["particle_spacing_m"]  = sph.parameters().particle_spacing;
+    j["smoothing_length_m"]  = sph.smoothing_length();
+    j["speed_of_sound_m_s"]  = sph.parameters().speed_of_sound;
+    j["status"]              = loop.completed ? "completed" : "stopped";
+    if (!loop.completed)
+      {
+        j["stop_reason"] = loop.stop_reason;
+        j["stop_time_s"] = loop.stop_time_s;
+      }
+    if (dim == 2)
+      j["breadth_m"] = sph.parameters().breadth;
+    return j;
+  }
+
+  template LoopResult run_time_loop<2>(sph::WeaklyCompressibleSPH<2> &, double,
+                                       const OutputSettings &, const RunContext &,
+                                       const std::string &, const std::function<void(double)> &);
+  template LoopResult run_time_loop<3>(sph::WeaklyCompressibleSPH<3> &, double,
+                                       const OutputSettings &, const RunContext &,
+                                       const std::string &, const std::function<void(double)> &);
+  template nlohmann::json common_summary<2>(const sph::WeaklyCompressibleSPH<2> &,
+                                            const LoopResult &);
+  template nlohmann::json common_summary<3>(const sph::WeaklyCompressibleSPH<3> &,
+                                            const LoopResult &);
+} // namespace seiche::app::sph_scene

@@ -1,0 +1,60 @@
+// What the fluid-only SPH scenes share: the `Fluid` and `Output` subsections of their .prm,
+// their translation into seiche::sph structs, and the time loop that writes probes, particles
+// (VTU/PVD), a progress line and the common summary.json figures.
+#pragma once
+
+#include <seiche/app/scene.h>
+#include <seiche/sph/fluid_parameters.h>
+#include <seiche/sph/weakly_compressible_sph.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+
+namespace seiche::app::sph_scene
+{
+  /// Subsection `Fluid`: resolution, kernel, equation of state, diffusion, viscosity, time
+  /// step and stability guards.
+  void declare_fluid_parameters(dealii::ParameterHandler &prm);
+
+  /// Reads `Fluid`; `Speed of sound = auto` gives c0 = coefficient × √(g depth).
+  sph::FluidParameters parse_fluid_parameters(dealii::ParameterHandler &prm, double depth);
+
+  struct OutputSettings
+  {
+    double probe_interval    = 1e-3; ///< s, uniform sampling of the probe series
+    double particle_interval = 0.05; ///< s between VTU files; 0 for none
+  };
+
+  /// Subsection `Output`.
+  void           declare_output_parameters(dealii::ParameterHandler &prm);
+  OutputSettings parse_output_parameters(dealii::ParameterHandler &prm);
+
+  struct LoopResult
+  {
+    double      wall_time_s = 0; ///< time spent in the time loop
+    bool        completed   = true;
+    std::string stop_reason;
+    double      stop_time_s = 0;
+  };
+
+  /// Advance to t_end, calling `sample(t)` at every multiple of the probe interval (and at
+  /// the start) and writing particles to `particles.pvd` + `particles/*.vtu`. A stability
+  /// guard ends the loop early with the reason (the outputs written so far stay valid).
+  template <int dim>
+  LoopResult run_time_loop(sph::WeaklyCompressibleSPH<dim> &sph, double t_end,
+                           const OutputSettings &output, const RunContext &context,
+                           const std::string &label, const std::function<void(double)> &sample);
+
+  /// The summary.json figures every SPH run has (output contract of issue 5).
+  template <int dim>
+  nlohmann::json common_summary(const sph::WeaklyCompressibleSPH<dim> &sph,
+                                const LoopResult &loop);
+
+  /// A std::invalid_argument naming the .prm entry and what was expected.
+  [[noreturn]] void bad_parameter(const std::string &entry, const std::string &expected,
+                                  const std::string &got);
+} // namespace seiche::app::sph_scene

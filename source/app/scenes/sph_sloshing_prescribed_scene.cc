@@ -1,0 +1,208 @@
+// Fluid-only sloshing in the reference tank (validation.md §1) moved by a prescribed sway with
+// the C² ramp: pressures at P1 and P2, the free surface near both end walls, and the fluid's
+// force and moment on the tank. One template for the 2-D slice and the 3-D tank; 2-D forces
+// are whole-tank values (per unit breadth × breadth).
+#include <seiche/app/scenes.h>
+#include <seiche/io/csv_writer.h>
+#include <seiche/io/summary_json.h>
+#include <seiche/sph/prescribed_sway.h>
+#include <seiche/sph/probes.h>
+#include <seiche/sph/tank_particles.h>
+
+#include "sph_scene_common.h"
+
+#include <cmath>
+
+namespace seiche::app
+{
+  namespace
+  {
+    template <int dim>
+    class SphSloshingPrescribedScene : public Scene
+    {
+    public:
+      using Point = Eigen::Matrix<double, dim, 1>;
+
+      void declare_parameters(dealii::ParameterHandler &prm) const override
+      {
+        using dealii::Patterns::Double;
+        using dealii::Patterns::Integer;
+        prm.enter_subsection("Tank");
+        prm.declare_entry("Length", "0.874", Double(), "Inner length along x (m).");
+        prm.declare_entry("Breadth", "0.07", Double(),
+                          "Inner breadth along y (m); a 2-D run is a slice of this breadth.");
+        prm.declare_entry("Height", "0.535", Double(), "Inner height (m).");
+        prm.declare_entry("Fill ratio", "0.75", Double(), "Water depth / height, in (0, 1].");
+        prm.declare_entry("Wall layers", "0", Integer(0, 10),
+                          "Layers of DBC wall particles; 0: enough for the kernel support.");
+        prm.leave_subsection();
+        prm.enter_subsection("Motion");
+        prm.declare_entry("Amplitude", "0.087", Double(), "Sway amplitude A (m).");
+        prm.declare_entry("Period", "1.12", Double(), "Sway period T (s).");
+        prm.declare_entry("Rest time", "1.0", Double(), "Time at rest before the motion, t0 (s).");
+        prm.declare_entry("Ramp time", "1.12", Double(),
+                          "Length of the C2 amplitude ramp (s); 0 is the paper's abrupt start.");
+        prm.leave_subsection();
+        prm.enter_subsection("Probes");
+        prm.declare_entry("P1 height", "0.5", Double(),
+                          "P1: on the +x wall at this height above the bottom (m).");
+        prm.declare_entry("P2 distance from wall", "0.05", Double(),
+                          "P2: on the top wall at this distance from the +x wall (m).");
+        prm.declare_entry("Inset", "1.5", Double(),
+                          "Distance of the pressure probes inside the fluid from their wall, "
+                          "in smoothing lengths h (the DBC gap).");
+        prm.leave_subsection();
+        prm.declare_entry("End time", "6.6", Double(), "Simulated time (s).");
+        sph_scene::declare_fluid_parameters(prm);
+        sph_scene::declare_output_parameters(prm);
+      }
+
+      void parse_parameters(dealii::ParameterHandler &prm, const RunContext &) override
+      {
+        prm.enter_subsection("Tank");
+        tank.length       = prm.get_double("Length");
+        tank.breadth      = prm.get_double("Breadth");
+        tank.height       = prm.get_double("Height");
+        fill_ratio        = prm.get_double("Fill ratio");
+        tank.wall_layers  = unsigned(prm.get_integer("Wall layers"));
+        prm.leave_subsection();
+        if (!(fill_ratio > 0) || fill_ratio > 1)
+          sph_scene::bad_parameter("Tank/Fill ratio", "in (0, 1]", std::to_string(fill_ratio));
+        if (!(tank.breadth > 0))
+          sph_scene::bad_parameter("Tank/Breadth", "positive", std::to_string(tank.breadth));
+        prm.enter_subsection("Motion");
+        amplitude = prm.get_double("Amplitude");
+        period    = prm.get_double("Period");
+        rest_time = prm.get_double("Rest time");
+        ramp_time = prm.get_double("Ramp time");
+        prm.leave_subsection();
+        if (!(period > 0))
+          sph_scene::bad_parameter("Motion/Period", "positive", std::to_string(period));
+        if (!(rest_time >= 0))
+          sph_scene::bad_parameter("Motion/Rest time", "non-negative", std::to_string(rest_time));
+        if (!(ramp_time >= 0))
+          sph_scene::bad_parameter("Motion/Ramp time", "non-negative", std::to_string(ramp_time));
+        prm.enter_subsection("Probes");
+        p1_height = prm.get_double("P1 height");
+        p2_offset = prm.get_double("P2 distance from wall");
+        inset     = prm.get_double("Inset");
+        prm.leave_subsection();
+        end_time = prm.get_double("End time");
+        if (!(end_time > 0))
+          sph_scene::bad_parameter("End time", "positive", std::to_string(end_time));
+
+        const double depth = fill_ratio * tank.height;
+        fluid              = sph_scene::parse_fluid_parameters(prm, depth);
+        if (dim == 2)
+          fluid.breadth = tank.breadth;
+        try
+          {
+            tank.validate(fluid.particle_spacing, dim);
+          }
+        catch (const std::invalid_argument &e)
+          {
+            throw std::invalid_argument(std::string("Fluid/Particle spacing: ") + e.what());
+          }
+        if (!(inset >= 0))
+          sph_scene::bad_parameter("Probes/Inset", "non-negative", std::to_string(inset));
+        const double h = fluid.smoothing_length<dim>();
+        p1 = Eigen::Vector3d(0.5 * tank.length - inset * h, 0., p1_height);
+        p2 = Eigen::Vector3d(0.5 * tank.length - p2_offset, 0., tank.height - inset * h);
+        tank.require_inside(p1, "probe P1 (Probes/P1 height, Probes/Inset)", dim);
+        tank.require_inside(p2, "probe P2 (Probes/P2 distance from wall, Probes/Inset)", dim);
+        output = sph_scene::parse_output_parameters(prm);
+      }
+
+      void run(const RunContext &context) override
+      {
+        const double depth     = fill_ratio * tank.height;
+        const auto   particles = sph::generate_tank_particles<dim>(tank, fluid, depth);
+        const sph::PrescribedSway sway(amplitude, period, rest_time, ramp_time);
+
+        sph::WeaklyCompressibleSPH<dim> sph(fluid);
+        sph.add_fluid(particles.fluid_positions, particles.fluid_densities,
+                      particles.particle_mass);
+        sph::DynamicBoundaryWall<dim> tank_body("tank", particles.wall_positions, sway.state(0.));
+        tank_body.set_containment(particles.inner_box);
+        tank_body.set_prescribed_motion([sway](const double t) { return sway.state(t); });
+        sph.add_wall_body(std::move(tank_body), particles.wall_densities,
+                          particles.particle_mass);
+        Point margin = Point::Constant(0.1 * tank.length);
+        margin[0] += std::abs(amplitude);
+        sph.set_domain(particles.inner_box.min() - margin, particles.inner_box.max() + margin);
+        sph.initialize(0.);
+
+        const sph::PressureProbe<dim> probe1(sph::from_3d<dim>(p1)), probe2(sph::from_3d<dim>(p2));
+        const double                  h     = sph.smoothing_length();
+        Point                         left  = Point::Zero(), right = Point::Zero();
+        left[0]                             = -0.5 * tank.length + inset * h;
+        right[0]                            = 0.5 * tank.length - inset * h;
+        const sph::ElevationProbe<dim> eta_left(left, tank.height), eta_right(right, tank.height);
+
+        io::CsvWriter probes_csv(context.output_directory / "probes.csv",
+                                 {"time_s", "P1_Pa", "P2_Pa"});
+        io::CsvWriter force_csv(context.output_directory / "tank_force.csv",
+                                {"time_s", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"});
+        io::CsvWriter elevation_csv(context.output_directory / "elevation.csv",
+                                    {"time_s", "eta_minus_x_m", "eta_plus_x_m"});
+        double p1_peak = 0, p2_peak = 0, fx_peak = 0;
+        const auto loop = sph_scene::run_time_loop<dim>(
+          sph, end_time, output, context, "sloshing", [&](const double t) {
+            const double a = probe1.measure(sph), b = probe2.measure(sph);
+            probes_csv.add_row({t, a, b});
+            // Eq. 15 over the probe interval (the instantaneous wrench at t = 0).
+            const sph::Wrench w = sph.body(0).window().window_length() > 0 ?
+                                    sph.averaged_wrench(0) :
+                                    sph.body(0).wrench();
+            sph.reset_wrench_average(0);
+            force_csv.add_row({t, w.force[0], w.force[1], w.force[2], w.moment[0], w.moment[1],
+                               w.moment[2]});
+            elevation_csv.add_row({t, eta_left.measure(sph), eta_right.measure(sph)});
+            p1_peak = std::max(p1_peak, a);
+            p2_peak = std::max(p2_peak, b);
+            if (t >= rest_time)
+              fx_peak = std::max(fx_peak, std::abs(w.force[0]));
+          });
+
+        nlohmann::json summary         = sph_scene::common_summary(sph, loop);
+        const double   breadth         = dim == 2 ? tank.breadth : 1.;
+        summary["fluid_mass_kg"]       = sph.total_fluid_mass() * breadth;
+        summary["fill_depth_m"]        = depth;
+        summary["tank_length_m"]       = tank.length;
+        summary["tank_height_m"]       = tank.height;
+        summary["tank_breadth_m"]      = tank.breadth;
+        summary["motion_amplitude_m"]  = amplitude;
+        summary["motion_period_s"]     = period;
+        summary["motion_start_time_s"] = rest_time;
+        summary["ramp_time_s"]         = ramp_time;
+        summary["P1_position_m"]       = {p1[0], p1[1], p1[2]};
+        summary["P2_position_m"]       = {p2[0], p2[1], p2[2]};
+        summary["P1_peak_Pa"]          = p1_peak;
+        summary["P2_peak_Pa"]          = p2_peak;
+        summary["Fx_peak_abs_N"]       = fx_peak;
+        io::write_json(context.output_directory / "summary.json", summary);
+        if (!loop.completed)
+          throw std::runtime_error("sloshing run stopped at t = " +
+                                   std::to_string(loop.stop_time_s) + " s: " + loop.stop_reason);
+      }
+
+    private:
+      sph::RectangularTank      tank;
+      double                    fill_ratio = 0, amplitude = 0, period = 0, rest_time = 0,
+                             ramp_time = 0, p1_height = 0, p2_offset = 0, inset = 0, end_time = 0;
+      Eigen::Vector3d           p1, p2;
+      sph::FluidParameters      fluid;
+      sph_scene::OutputSettings output;
+    };
+  } // namespace
+
+  std::unique_ptr<Scene> create_sph_sloshing_prescribed_2d_scene()
+  {
+    return std::make_unique<SphSloshingPrescribedScene<2>>();
+  }
+
+  std::unique_ptr<Scene> create_sph_sloshing_prescribed_3d_scene()
+  {
+    return std::make_unique<SphSloshingPrescribedScene<3>>();
+  }
+} // namespace seiche::app
