@@ -259,72 +259,119 @@ namespace seiche::sph
             float(-prm.reference_density * g[d] / (prm.speed_of_sound * prm.speed_of_sound));
       }
 
-    const float *X0 = fpos[0].data(), *X1 = fpos[1].data(),
-                *X2 = fpos[dim - 1].data();
-    const float *V0 = fvel[0].data(), *V1 = fvel[1].data(),
-                *V2 = fvel[dim - 1].data();
-    const float *R = frho.data(), *P = fpress.data(), *C = fsound.data(), *M = m.data(),
-                *FL = ffluid.data();
-
-    std::uint64_t count = 0;
-#pragma omp parallel for schedule(dynamic, 512) reduction(+ : count) if (n >= parallel_threshold)
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        const float xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
-        const float vi0 = V0[i], vi1 = V1[i], vi2 = V2[i];
-        const float ri = R[i], pi = P[i], ci = C[i], fi = FL[i];
-        float       a0 = 0, a1 = 0, a2 = 0, dr = 0, vmax = 0;
-        unsigned    cnt = 0;
-        cells.for_each_neighbour_range(cells.cell_of(i), [&](const std::uint32_t begin,
-                                                             const std::uint32_t end) {
-          float    s0 = 0, s1 = 0, s2 = 0, sd = 0, sv = 0;
-          unsigned sc = 0;
-#pragma omp simd reduction(+ : s0, s1, s2, sd, sc) reduction(max : sv)
-          for (std::uint32_t j = begin; j < end; ++j)
+    // Per cell: the candidates of its neighbour block are gathered once into a buffer padded
+    // to a multiple of the SIMD width (padding far away, so it never interacts), then every
+    // particle of the cell runs one branch-free loop over the whole buffer.
+    constexpr std::size_t width = 16;
+    constexpr float       far   = 1e6f;
+    std::uint64_t         count = 0;
+#pragma omp parallel if (n >= parallel_threshold) reduction(+ : count)
+    {
+      std::array<std::vector<float>, 12> buffer;
+      float *B[12];
+#pragma omp for schedule(dynamic, 16)
+      for (std::size_t cell = 0; cell < cells.n_total_cells(); ++cell)
+        {
+          const std::uint32_t first = cells.cell_begin(cell), last = cells.cell_end(cell);
+          if (first == last)
+            continue;
+          std::size_t len = 0;
+          cells.for_each_neighbour_range(cell, [&](const std::uint32_t b, const std::uint32_t e) {
+            len += e - b;
+          });
+          const std::size_t padded = (len + width - 1) / width * width;
+          for (auto &v : buffer)
+            if (v.size() < padded)
+              v.resize(padded);
+          for (int k = 0; k < 12; ++k)
+            B[k] = buffer[k].data();
+          std::size_t fill = 0, fluid_candidates = 0;
+          cells.for_each_neighbour_range(cell, [&](const std::uint32_t b, const std::uint32_t e) {
+            for (std::uint32_t j = b; j < e; ++j, ++fill)
+              {
+                for (int d = 0; d < dim; ++d)
+                  {
+                    B[d][fill]     = fpos[d][j];
+                    B[3 + d][fill] = fvel[d][j];
+                  }
+                B[6][fill]  = frho[j];
+                B[7][fill]  = fpress[j];
+                B[8][fill]  = fsound[j];
+                B[9][fill]  = m[j];
+                B[10][fill] = ffluid[j];
+                B[11][fill] = 1.f / frho[j];
+                fluid_candidates += body_of[j] < 0;
+              }
+          });
+          for (; fill < padded; ++fill)
             {
-              const float d0 = xi0 - X0[j], d1 = xi1 - X1[j];
-              const float d2 = dim == 3 ? xi2 - X2[j] : 0.f;
-              const float r2 = d0 * d0 + d1 * d1 + d2 * d2;
-              const bool  in = r2 < support2 && r2 > self_r2;
-              const float fj = FL[j];
-              const float w  = fi > fj ? fi : fj; // 0 for wall–wall pairs
-              const float fac =
-                (in ? kernel.gradient_factor(std::sqrt(r2) * inv_h) : 0.f) * w;
-              const float e0 = vi0 - V0[j], e1 = vi1 - V1[j];
-              const float e2  = dim == 3 ? vi2 - V2[j] : 0.f;
-              const float dot = e0 * d0 + e1 * d1 + e2 * d2;
-              const float rj = R[j], mj = M[j];
-              const float inv_r2 = 1.f / (r2 + eta2);
-              const float cbar   = 0.5f * (ci + C[j]);
-              const float visc =
-                dot < 0.f ? -alpha * cbar * hf * dot * inv_r2 / (0.5f * (ri + rj)) : 0.f;
-              const float g = -mj * ((pi + P[j]) / (ri * rj) + visc) * fac;
-              s0 += g * d0;
-              s1 += g * d1;
-              s2 += g * d2;
-              const float psi = rj - ri - (hydro[0] * d0 + hydro[1] * d1 + hydro[2] * d2);
-              const float c   = use_mean_sound * cbar + (1.f - use_mean_sound) * c0;
-              sd += mj * fac * dot +
-                    fi * fj * diffusion * c * (mj / rj) * psi * fac * r2 * inv_r2;
-              const float vr = in && w > 0.f ? dot * inv_r2 : 0.f;
-              sv             = sv > vr ? sv : vr;
-              sc += in && w > 0.f ? 1u : 0u;
+              for (int d = 0; d < 3; ++d)
+                {
+                  B[d][fill]     = far;
+                  B[3 + d][fill] = 0.f;
+                }
+              B[6][fill] = B[11][fill] = 1.f;
+              B[7][fill] = B[8][fill] = B[9][fill] = B[10][fill] = 0.f;
             }
-          a0 += s0;
-          a1 += s1;
-          a2 += s2;
-          dr += sd;
-          vmax = vmax > sv ? vmax : sv;
-          cnt += sc;
-        });
-        acc[0][i] = a0;
-        acc[1][i] = a1;
-        if constexpr (dim == 3)
-          acc[2][i] = a2;
-        drho[i]      = dr;
-        visc_rate[i] = vmax;
-        count += cnt;
-      }
+          const float *X0 = B[0], *X1 = B[1], *X2 = B[2], *V0 = B[3], *V1 = B[4], *V2 = B[5],
+                      *R = B[6], *P = B[7], *C = B[8], *M = B[9], *FL = B[10], *IR = B[11];
+
+          for (std::uint32_t i = first; i < last; ++i)
+            {
+              // Walls interact with fluid only: a dry wall cell has nothing to compute.
+              if (fluid_candidates == 0)
+                {
+                  for (int d = 0; d < dim; ++d)
+                    acc[d][i] = 0.f;
+                  drho[i] = visc_rate[i] = 0.f;
+                  continue;
+                }
+              const float xi0 = fpos[0][i], xi1 = fpos[1][i], xi2 = fpos[dim - 1][i];
+              const float vi0 = fvel[0][i], vi1 = fvel[1][i], vi2 = fvel[dim - 1][i];
+              const float ri = frho[i], pi = fpress[i], ci = fsound[i], fi = ffluid[i];
+              const float inv_ri = 1.f / ri;
+              float       s0 = 0, s1 = 0, s2 = 0, sd = 0, sv = 0, sc = 0;
+              // No branches and no short-circuit logic: masks are 0/1 floats.
+#pragma omp simd reduction(+ : s0, s1, s2, sd, sc) reduction(max : sv)
+              for (std::size_t j = 0; j < padded; ++j)
+                {
+                  const float d0 = xi0 - X0[j], d1 = xi1 - X1[j];
+                  const float d2 = dim == 3 ? xi2 - X2[j] : 0.f;
+                  const float r2 = d0 * d0 + d1 * d1 + d2 * d2;
+                  const float fj = FL[j];
+                  // 1 inside the support (not self), times 0 for wall–wall pairs.
+                  const float in = float(r2 < support2) * float(r2 > self_r2) * std::max(fi, fj);
+                  const float fac = kernel.gradient_factor(std::sqrt(r2) * inv_h) * in;
+                  const float e0 = vi0 - V0[j], e1 = vi1 - V1[j];
+                  const float e2  = dim == 3 ? vi2 - V2[j] : 0.f;
+                  const float dot = e0 * d0 + e1 * d1 + e2 * d2;
+                  const float rj = R[j], mj = M[j], inv_rj = IR[j];
+                  const float inv_r2 = 1.f / (r2 + eta2);
+                  const float cbar   = 0.5f * (ci + C[j]);
+                  // Monaghan's Π_ij, acting only while the particles approach (v_ij·r_ij < 0).
+                  const float visc =
+                    -alpha * cbar * hf * std::min(dot, 0.f) * inv_r2 / (0.5f * (ri + rj));
+                  const float g = -mj * ((pi + P[j]) * inv_ri * inv_rj + visc) * fac;
+                  s0 += g * d0;
+                  s1 += g * d1;
+                  s2 += g * d2;
+                  const float psi = rj - ri - (hydro[0] * d0 + hydro[1] * d1 + hydro[2] * d2);
+                  const float c   = use_mean_sound * cbar + (1.f - use_mean_sound) * c0;
+                  sd += mj * fac * dot +
+                        fi * fj * diffusion * c * mj * inv_rj * psi * fac * r2 * inv_r2;
+                  sv = std::max(sv, in * dot * inv_r2);
+                  sc += in;
+                }
+              acc[0][i] = s0;
+              acc[1][i] = s1;
+              if constexpr (dim == 3)
+                acc[2][i] = s2;
+              drho[i]      = sd;
+              visc_rate[i] = sv;
+              count += std::uint64_t(sc + 0.5f);
+            }
+        }
+    }
     interactions = count;
 
     const Point g = from_3d<dim>(prm.gravity);

@@ -71,6 +71,10 @@ namespace seiche::sph
 
     std::size_t n_total_cells() const { return cell_start.size() - 1; }
 
+    /// First and one-past-last sorted index of the particles in a cell.
+    std::uint32_t cell_begin(const std::uint32_t cell) const { return cell_start[cell]; }
+    std::uint32_t cell_end(const std::uint32_t cell) const { return cell_start[cell + 1]; }
+
   private:
     std::array<double, dim>        lower{};
     std::array<std::uint32_t, dim> n_cells{};

@@ -40,7 +40,7 @@ namespace seiche::sph
     double breadth = 1.;
 
     /// Neighbour cells per kernel support: 1 (3^dim block of 2h cells) or 2 (5^dim of h).
-    unsigned int cells_per_support = 2;
+    unsigned int cells_per_support = 1;
 
     /// Stability guards: the run stops when a fluid density leaves
     /// [min_density_ratio, max_density_ratio] ρ0, when dt falls below

@@ -3,6 +3,7 @@
 // branch-free in float so the pair loop vectorises.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 
@@ -32,7 +33,7 @@ namespace seiche::sph
 
     float value(const float q) const
     {
-      const float s  = q < 2.f ? 1.f - 0.5f * q : 0.f;
+      const float s  = std::max(1.f - 0.5f * q, 0.f);
       const float s2 = s * s;
       return float(alpha_d) * s2 * s2 * (2.f * q + 1.f);
     }
@@ -40,7 +41,7 @@ namespace seiche::sph
     /// (dW/dr)/r: dW/dq = −5 q α_D (1 − q/2)³, divided by h (dr) and by r = q h.
     float gradient_factor(const float q) const
     {
-      const float s = q < 2.f ? 1.f - 0.5f * q : 0.f;
+      const float s = std::max(1.f - 0.5f * q, 0.f);
       return float(-5. * alpha_d / (h * h)) * s * s * s;
     }
 

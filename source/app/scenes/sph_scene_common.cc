@@ -49,7 +49,7 @@ namespace seiche::app::sph_scene
     prm.declare_entry("Artificial viscosity", "0.01", Double(), "Monaghan's alpha.");
     prm.declare_entry("CFL", "0.2", Double(),
                       "dt = CFL * min(sqrt(h/|a|max), h/(c_max + h nu_max)).");
-    prm.declare_entry("Cells per support", "2", Integer(1, 2),
+    prm.declare_entry("Cells per support", "1", Integer(1, 2),
                       "Neighbour cells per kernel support 2h: 1 (3^dim block) or 2 (5^dim).");
     prm.declare_entry("Minimum density ratio", "0.7", Double(),
                       "Stability guard: stop when a fluid density falls below this * rho0.");
