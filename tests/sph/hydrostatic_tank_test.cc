@@ -79,6 +79,4 @@ namespace
   }
 } // namespace
 
-TEST(HydrostaticTank, ShortRunAtRest) { run_still_water(1.0, 2.5); }
-
-TEST(HydrostaticTankLong, TwentySecondsAtRest) { run_still_water(1.0, 20.0); }
+TEST(HydrostaticTank, TwentySecondsAtRest) { run_still_water(1.0, 20.0); }

@@ -1,0 +1,123 @@
+// Sloshing in the reference tank, 2-D slice (validation.md §2, linear theory):
+//  - free sloshing from a small linear mode-1 surface tilt: period within 3 % of
+//    T1 = 2π/√(g k1 tanh(k1 d)) = 1.1190 s;
+//  - prescribed small sway (A = 10 mm, T = 3 s, C² ramp over one period after 1 s at rest):
+//    the first harmonic of the horizontal fluid force within 5 % of 1.082 m A ω²
+//    (Faltinsen and Timokha 2009).
+#include <seiche/sph/kernels.h>
+#include <seiche/sph/prescribed_sway.h>
+#include <seiche/sph/probes.h>
+
+#include <gtest/gtest.h>
+
+#include "tank_setup.h"
+
+using namespace seiche::sph;
+
+namespace
+{
+  constexpr double L = 0.874, H = 0.535, d = 0.75 * 0.535, B = 0.07, g = 9.81;
+
+  FluidParameters reference_fluid(const double dx)
+  {
+    FluidParameters prm;
+    prm.particle_spacing = dx;
+    prm.speed_of_sound   = 10. * std::sqrt(g * d);
+    prm.breadth          = B;
+    return prm;
+  }
+
+  RectangularTank reference_tank()
+  {
+    RectangularTank tank;
+    tank.length = L;
+    tank.height = H;
+    return tank;
+  }
+} // namespace
+
+TEST(Sloshing, FreePeriodOfModeOne)
+{
+  const double dx = 0.01, a0 = 0.012;
+  const double k1 = pi / L;
+  auto sph = test_support::make_tank_simulation<2>(
+    reference_fluid(dx), reference_tank(), [&](const Eigen::Vector2d &p) {
+      return p[1] < d + a0 * std::cos(k1 * (p[0] + 0.5 * L));
+    });
+  sph->initialize(0.);
+  const ElevationProbe<2> probe(Eigen::Vector2d(0.5 * L - 0.05, 0.), H);
+  std::vector<double> t, eta;
+  for (double time = 0.; time <= 4.5; time += 0.005)
+    {
+      sph->advance_to(time);
+      t.push_back(time);
+      eta.push_back(probe.measure(*sph));
+    }
+  double mean = 0;
+  for (const double e : eta)
+    mean += e / eta.size();
+  // Upward and downward zero crossings of η − mean, interpolated; a period spans three.
+  std::vector<double> crossings;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    {
+      const double a = eta[i - 1] - mean, b = eta[i] - mean;
+      if (a * b < 0)
+        crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * a / (a - b));
+    }
+  ASSERT_GE(crossings.size(), 5u);
+  const double period = 2. * (crossings.back() - crossings.front()) / (crossings.size() - 1);
+  const double T1     = 2. * pi / std::sqrt(g * k1 * std::tanh(k1 * d));
+  std::cout << "free sloshing period " << period << " s, linear theory " << T1 << " s ("
+            << crossings.size() << " crossings)\n";
+  EXPECT_NEAR(T1, 1.1190, 1e-3);
+  EXPECT_NEAR(period, T1, 0.03 * T1);
+}
+
+TEST(Sloshing, SmallForcedSwayForceAmplitude)
+{
+  const double A = 0.01, T = 3., t0 = 1., dx = 0.01;
+  const double w = 2. * pi / T;
+  const PrescribedSway sway(A, T, t0, T);
+  auto sph = test_support::make_tank_simulation<2>(
+    reference_fluid(dx), reference_tank(), [](const Eigen::Vector2d &p) { return p[1] < d; });
+  sph->body(0).set_prescribed_motion([sway](const double time) { return sway.state(time); });
+  sph->initialize(0.);
+
+  // Least-squares fit, after the ramp, of Fx = a sin ω(t−t0) + b cos ω(t−t0) plus the free
+  // mode-1 oscillation the start leaves (ω1, weakly damped) and a constant.
+  const double k1 = pi / L, w1 = std::sqrt(g * k1 * std::tanh(k1 * d));
+  const double t_fit = t0 + T, t_end = t0 + 4. * T, dt = 0.01;
+  std::vector<double> t, fx;
+  sph->advance_to(t_fit);
+  for (double time = t_fit + dt; time <= t_end + 1e-9; time += dt)
+    {
+      sph->reset_wrench_average(0);
+      sph->advance_to(time);
+      t.push_back(time - 0.5 * dt);
+      fx.push_back(sph->averaged_wrench(0).force[0]);
+    }
+  Eigen::MatrixXd M(t.size(), 5);
+  Eigen::VectorXd y(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i)
+    {
+      const double s = t[i] - t0;
+      M.row(i) << std::sin(w * s), std::cos(w * s), std::sin(w1 * s), std::cos(w1 * s), 1.;
+      y[i] = fx[i];
+    }
+  const Eigen::VectorXd c         = M.colPivHouseholderQr().solve(y);
+  const double          amplitude = std::hypot(c[0], c[1]);
+
+  // Linear theory: F = m A ω² [1 + Σ_{n odd} (m_n/m) ω²/(ω_n² − ω²)], m_n/m = 8 tanh(k_n d)/((nπ)² k_n d).
+  double bracket = 1.;
+  for (int n = 1; n < 200; n += 2)
+    {
+      const double kn = n * pi / L, wn2 = g * kn * std::tanh(kn * d);
+      bracket += 8. * std::tanh(kn * d) / (std::pow(n * pi, 2) * kn * d) * w * w / (wn2 - w * w);
+    }
+  EXPECT_NEAR(bracket, 1.082, 2e-3);
+  const double m         = 1000. * L * B * d;
+  const double reference = bracket * m * A * w * w;
+  std::cout << "forced sway: first-harmonic Fx amplitude " << amplitude << " N, linear theory "
+            << reference << " N\n";
+  EXPECT_NEAR(amplitude, reference, 0.05 * reference);
+}
