@@ -89,6 +89,11 @@ namespace seiche::app
         summary["column_width_m"] = a;
         summary["martin_moyce"]   = compare_with_martin_moyce(times, fronts);
         io::write_json(context.output_directory / "summary.json", summary);
+        sph_scene::write_report(context, "SPH dam break (2-D)",
+                                "Martin and Moyce (1952) square column, a = " +
+                                  std::to_string(a) + " m; front.csv holds the surge front "
+                                  "from the left wall, particles.pvd the particles.",
+                                summary);
         if (!loop.completed)
           throw std::runtime_error("dam break stopped at t = " + std::to_string(loop.stop_time_s) +
                                    " s: " + loop.stop_reason);

@@ -1,3 +1,4 @@
+#include <seiche/io/markdown_report.h>
 #include <seiche/io/point_cloud_vtu.h>
 #include <seiche/io/progress_display.h>
 
@@ -250,6 +251,26 @@ namespace seiche::app::sph_scene
     if (dim == 2)
       j["breadth_m"] = sph.parameters().breadth;
     return j;
+  }
+
+  void write_report(const RunContext &context, const std::string &title,
+                    const std::string &description, const nlohmann::json &summary)
+  {
+    io::MarkdownReport report;
+    report.heading(1, title);
+    report.paragraph(description);
+    report.paragraph(summary.value("status", "") == "completed" ?
+                       "The run completed." :
+                       "The run was stopped by a stability guard at t = " +
+                         io::format_number(summary.value("stop_time_s", 0.)) +
+                         " s: " + summary.value("stop_reason", std::string()) +
+                         ". The series written up to then are valid.");
+    std::vector<std::vector<std::string>> rows;
+    for (const auto &[key, value] : summary.items())
+      rows.push_back({key, value.is_number() ? io::format_number(value.get<double>(), 6) :
+                                               value.dump()});
+    report.table({"figure (summary.json)", "value"}, rows);
+    report.write(context.output_directory / "report.md");
   }
 
   template LoopResult run_time_loop<2>(sph::WeaklyCompressibleSPH<2> &, double,

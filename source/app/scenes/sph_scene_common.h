@@ -54,6 +54,10 @@ namespace seiche::app::sph_scene
   nlohmann::json common_summary(const sph::WeaklyCompressibleSPH<dim> &sph,
                                 const LoopResult &loop);
 
+  /// report.md: what was run, how it ended, and the summary figures as a table.
+  void write_report(const RunContext &context, const std::string &title,
+                    const std::string &description, const nlohmann::json &summary);
+
   /// A std::invalid_argument naming the .prm entry and what was expected.
   [[noreturn]] void bad_parameter(const std::string &entry, const std::string &expected,
                                   const std::string &got);

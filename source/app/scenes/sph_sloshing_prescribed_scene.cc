@@ -181,6 +181,15 @@ namespace seiche::app
         summary["P2_peak_Pa"]          = p2_peak;
         summary["Fx_peak_abs_N"]       = fx_peak;
         io::write_json(context.output_directory / "summary.json", summary);
+        sph_scene::write_report(
+          context, "SPH sloshing under a prescribed sway (" + std::to_string(dim) + "-D)",
+          "Tank " + std::to_string(tank.length) + " x " + std::to_string(tank.breadth) + " x " +
+            std::to_string(tank.height) + " m, depth " + std::to_string(depth) +
+            " m, sway A = " + std::to_string(amplitude) + " m, T = " + std::to_string(period) +
+            " s from t0 = " + std::to_string(rest_time) +
+            " s. probes.csv: P1, P2; tank_force.csv: fluid on tank (eq. 15 averages over each "
+            "probe interval); elevation.csv: free surface near both end walls.",
+          summary);
         if (!loop.completed)
           throw std::runtime_error("sloshing run stopped at t = " +
                                    std::to_string(loop.stop_time_s) + " s: " + loop.stop_reason);

@@ -1,0 +1,59 @@
+// Run time against error: the 2-D dam break front against Martin and Moyce (validation.md §3)
+// at a/Δx = 20, 40, 80, with the wall time of each run.
+//   sph_dam_break_convergence [output.csv]
+#include <seiche/io/csv_writer.h>
+#include <seiche/sph/probes.h>
+#include <seiche/sph/tank_particles.h>
+#include <seiche/sph/weakly_compressible_sph.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+using namespace seiche::sph;
+
+int main(int argc, char **argv)
+{
+  seiche::io::CsvWriter csv(argc > 1 ? argv[1] : "sph_dam_break_convergence.csv",
+                            {"particles_per_side", "dx_m", "n_particles", "n_steps",
+                             "wall_time_s", "mean_abs_front_error", "max_abs_front_error"});
+  const double a = 0.05715, g = 9.81;
+  const double T[] = {0.41, 0.84, 1.19, 1.43, 1.63, 1.83, 1.98, 2.20,
+                      2.32, 2.51, 2.65, 2.83, 2.98, 3.11, 3.33};
+  const double Z[] = {1.11, 1.22, 1.44, 1.67, 1.89, 2.11, 2.33, 2.56,
+                      2.78, 3.00, 3.22, 3.44, 3.67, 3.89, 4.11};
+  for (const double per_side : {20., 40., 80.})
+    {
+      FluidParameters prm;
+      prm.particle_spacing = a / per_side;
+      prm.speed_of_sound   = 10. * std::sqrt(g * a);
+      RectangularTank tank;
+      tank.length          = 6. * a;
+      tank.height          = 2. * a;
+      const double wall    = -0.5 * tank.length;
+      const auto particles = generate_tank_particles<2>(tank, prm, [&](const Eigen::Vector2d &p) {
+        return p[0] < wall + a && p[1] < a;
+      });
+      WeaklyCompressibleSPH<2> sph(prm);
+      sph.add_fluid(particles.fluid_positions, particles.fluid_densities, particles.particle_mass);
+      sph.add_wall_body(DynamicBoundaryWall<2>("tank", particles.wall_positions, RigidBodyState()),
+                        particles.wall_densities, particles.particle_mass);
+      sph.initialize(0.);
+      const auto start = std::chrono::steady_clock::now();
+      double     mean = 0, worst = 0;
+      for (int k = 0; k < 15; ++k)
+        {
+          sph.advance_to(T[k] * std::sqrt(a / (2. * g)));
+          const double e = std::abs(surge_front_position(sph, 0, wall) / a - Z[k]);
+          mean += e / 15.;
+          worst = std::max(worst, e);
+        }
+      const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      csv.add_row({per_side, prm.particle_spacing, double(sph.n_particles()),
+                   double(sph.n_steps()), seconds, mean, worst});
+      std::cout << "a/dx = " << per_side << ": " << sph.n_particles() << " particles, "
+                << sph.n_steps() << " steps, " << seconds << " s, mean |dZ| = " << mean
+                << ", max |dZ| = " << worst << std::endl;
+    }
+}
