@@ -132,6 +132,7 @@ namespace seiche::sph
     check_state();
     sort_particles();
     compute_rates();
+    record_wrenches(t, 0.); // the wrench at t0, with no weight in the eq. 15 average
   }
 
   template <int dim>

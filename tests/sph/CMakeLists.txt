@@ -8,3 +8,6 @@ seiche_add_test(NAME sph_hydrostatic_tank SOURCES hydrostatic_tank_test.cc LIBRA
 seiche_add_test(NAME sph_dam_break SOURCES dam_break_test.cc LIBRARIES seiche_sph TIMEOUT 300)
 seiche_add_test(NAME sph_sloshing SOURCES sloshing_test.cc LIBRARIES seiche_sph
   LABELS validation TIMEOUT 3600)
+if(TARGET seiche)
+  seiche_add_test(NAME sph_scenes SOURCES sph_scenes_test.cc LIBRARIES seiche_io TIMEOUT 600)
+endif()

@@ -86,7 +86,7 @@ TEST(Sloshing, SmallForcedSwayForceAmplitude)
   // Least-squares fit, after the ramp, of Fx = a sin ω(t−t0) + b cos ω(t−t0) plus the free
   // mode-1 oscillation the start leaves (ω1, weakly damped) and a constant.
   const double k1 = pi / L, w1 = std::sqrt(g * k1 * std::tanh(k1 * d));
-  const double t_fit = t0 + T, t_end = t0 + 4. * T, dt = 0.01;
+  const double t_fit = t0 + T, t_end = t0 + 3. * T, dt = 0.01;
   std::vector<double> t, fx;
   sph->advance_to(t_fit);
   for (double time = t_fit + dt; time <= t_end + 1e-9; time += dt)

@@ -1,8 +1,12 @@
 // Weakly compressible SPH (paper §3.1, eq. 3–7) of a fluid bounded by rigid wall bodies of DBC
 // particles, advanced by the symplectic scheme with a variable time step. Storage is a
 // structure of arrays re-sorted by cell every step; the pair loop works in float on positions
-// relative to the domain corner (pair distances, as DualSPHysics does) and runs over the
-// contiguous index ranges of the neighbour cells, branch-free, so that it vectorises.
+// relative to the domain corner (pair distances in float, as DualSPHysics does): per cell, the
+// candidates of the neighbour block are gathered into a padded buffer and every particle of the
+// cell runs one branch-free loop over it, so that it vectorises (shared/reference/notes.md).
+//
+// Coupling seam (DESIGN.md): set_body_state(b, pose and velocity) at the current time,
+// advance_to(t), then averaged_wrench(b) (eq. 15 over the steps since reset_wrench_average(b)).
 #pragma once
 
 #include <seiche/sph/cell_linked_list.h>

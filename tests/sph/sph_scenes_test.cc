@@ -1,0 +1,127 @@
+// The SPH scenes through the `seiche` executable: bad input is refused before any work with
+// a message naming the parameter; tiny runs write the contracted files and summary keys.
+#include <seiche/io/csv_writer.h>
+#include <seiche/io/summary_json.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+  struct Result
+  {
+    int         status;
+    std::string output;
+  };
+
+  Result run_seiche(const std::string &prm_text, const fs::path &dir)
+  {
+    const char *binary = std::getenv("SEICHE_BINARY");
+    fs::remove_all(dir);
+    fs::create_directories(dir.parent_path());
+    const fs::path prm = dir.string() + ".prm";
+    std::ofstream(prm) << prm_text;
+    const fs::path log = dir.string() + ".log";
+    const std::string command = std::string(binary) + " " + prm.string() + " --output " +
+                                dir.string() + " > " + log.string() + " 2>&1";
+    const int     status = std::system(command.c_str());
+    std::ifstream in(log);
+    std::stringstream text;
+    text << in.rdbuf();
+    return {status, text.str()};
+  }
+
+  std::string first_line(const fs::path &file)
+  {
+    std::ifstream in(file);
+    std::string   line;
+    std::getline(in, line);
+    return line;
+  }
+
+  const std::string sloshing_2d = "set Scene = sph sloshing prescribed 2d\n"
+                                  "set End time = 0.03\n"
+                                  "subsection Fluid\n set Particle spacing = 0.02\nend\n"
+                                  "subsection Output\n set Particle output interval = 0.01\nend\n";
+} // namespace
+
+class SphScenes : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    if (!std::getenv("SEICHE_BINARY"))
+      GTEST_SKIP() << "SEICHE_BINARY not set (configure with SEICHE_BUILD_APP=ON)";
+  }
+};
+
+TEST_F(SphScenes, BadInputIsRefusedBeforeAnyWork)
+{
+  const std::pair<std::string, std::string> cases[] = {
+    {"subsection Tank\n set Fill ratio = 1.2\nend\n", "Fill ratio"},
+    {"subsection Fluid\n set Particle spacing = 0.5\nend\n", "Particle spacing"},
+    {"subsection Fluid\n set Speed of sound = -1\nend\n", "Speed of sound"},
+    {"subsection Fluid\n set CFL = 0\nend\n", "CFL"},
+    {"subsection Probes\n set P1 height = 0.6\nend\n", "P1"},
+  };
+  int k = 0;
+  for (const auto &[entry, name] : cases)
+    {
+      const fs::path dir = fs::path("sph_scene_runs") / ("bad_" + std::to_string(k++));
+      const Result   r   = run_seiche("set Scene = sph sloshing prescribed 2d\n" + entry, dir);
+      EXPECT_NE(r.status, 0) << entry;
+      EXPECT_NE(r.output.find(name), std::string::npos) << r.output;
+      EXPECT_FALSE(fs::exists(dir / "summary.json")) << entry;
+    }
+}
+
+TEST_F(SphScenes, SloshingWritesTheContractedFiles)
+{
+  const fs::path dir = fs::path("sph_scene_runs") / "sloshing_2d";
+  const Result   r   = run_seiche(sloshing_2d, dir);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(first_line(dir / "probes.csv"), "time_s,P1_Pa,P2_Pa");
+  EXPECT_EQ(first_line(dir / "tank_force.csv"), "time_s,Fx_N,Fy_N,Fz_N,Mx_Nm,My_Nm,Mz_Nm");
+  const auto summary = seiche::io::read_json(dir / "summary.json");
+  for (const char *key : {"n_particles", "n_fluid_particles", "n_steps", "simulated_time_s",
+                          "wall_time_s", "particle_steps_per_s", "threads", "breadth_m"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+  EXPECT_DOUBLE_EQ(summary["breadth_m"].get<double>(), 0.07);
+  // At rest the tank carries the water's weight: 1000 · 0.874 · 0.07 · d · g (d on the lattice).
+  const auto force = seiche::io::read_csv(dir / "tank_force.csv");
+  const double fz  = force.rows.front()[force.column("Fz_N")];
+  EXPECT_NEAR(fz, -1000. * 0.874 * 0.07 * 0.40125 * 9.81, 0.05 * 240.8);
+  EXPECT_TRUE(fs::exists(dir / "particles.pvd"));
+  EXPECT_TRUE(fs::exists(dir / "report.md"));
+}
+
+TEST_F(SphScenes, DamBreakAnd3DSloshingRun)
+{
+  const fs::path dam = fs::path("sph_scene_runs") / "dam_break";
+  const Result   r   = run_seiche("set Scene = sph dam break 2d\n"
+                                  "subsection Dam break\n set End time = 0.02\nend\n"
+                                  "subsection Fluid\n set Particle spacing = 0.005\nend\n",
+                                  dam);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(first_line(dam / "front.csv"), "time_s,front_m");
+  const auto summary = seiche::io::read_json(dam / "summary.json");
+  EXPECT_DOUBLE_EQ(summary["column_width_m"].get<double>(), 0.05715);
+  // At t = 0 the front is the column's width (particle centres: a − Δx/2).
+  const auto front = seiche::io::read_csv(dam / "front.csv");
+  EXPECT_NEAR(front.rows.front()[1], 0.05715, 0.005);
+
+  const fs::path tank3 = fs::path("sph_scene_runs") / "sloshing_3d";
+  const Result   r3    = run_seiche("set Scene = sph sloshing prescribed 3d\n"
+                                    "set End time = 0.005\n"
+                                    "subsection Fluid\n set Particle spacing = 0.0175\nend\n",
+                                    tank3);
+  ASSERT_EQ(r3.status, 0) << r3.output;
+  EXPECT_EQ(first_line(tank3 / "probes.csv"), "time_s,P1_Pa,P2_Pa");
+  EXPECT_FALSE(seiche::io::read_json(tank3 / "summary.json").contains("breadth_m"));
+}
