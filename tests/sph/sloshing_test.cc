@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "tank_setup.h"
 
 using namespace seiche::sph;
@@ -47,28 +49,44 @@ TEST(Sloshing, FreePeriodOfModeOne)
   sph->initialize(0.);
   const ElevationProbe<2> probe(Eigen::Vector2d(0.5 * L - 0.05, 0.), H);
   std::vector<double> t, eta;
-  for (double time = 0.; time <= 4.5; time += 0.005)
+  for (double time = 0.; time <= 4.5; time += 0.01)
     {
       sph->advance_to(time);
       t.push_back(time);
       eta.push_back(probe.measure(*sph));
     }
-  double mean = 0;
-  for (const double e : eta)
-    mean += e / eta.size();
-  // Upward and downward zero crossings of η − mean, interpolated; a period spans three.
-  std::vector<double> crossings;
-  for (std::size_t i = 1; i < t.size(); ++i)
+  // Period of the best-fitting sinusoid with a linear trend (the surface still settles into
+  // the DBC gap at first), found by a golden-section search on the frequency.
+  const auto residual = [&](const double omega) {
+    Eigen::MatrixXd M(t.size(), 4);
+    Eigen::VectorXd y(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i)
+      {
+        M.row(i) << std::sin(omega * t[i]), std::cos(omega * t[i]), 1., t[i];
+        y[i] = eta[i];
+      }
+    const Eigen::VectorXd c = M.colPivHouseholderQr().solve(y);
+    return (M * c - y).squaredNorm();
+  };
+  const double golden = 0.5 * (std::sqrt(5.) - 1.);
+  double       lo = 0.8 * 2. * pi / 1.119, hi = 1.25 * 2. * pi / 1.119;
+  for (int it = 0; it < 60; ++it)
     {
-      const double a = eta[i - 1] - mean, b = eta[i] - mean;
-      if (a * b < 0)
-        crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * a / (a - b));
+      const double a = hi - golden * (hi - lo), b = lo + golden * (hi - lo);
+      if (residual(a) < residual(b))
+        hi = b;
+      else
+        lo = a;
     }
-  ASSERT_GE(crossings.size(), 5u);
-  const double period = 2. * (crossings.back() - crossings.front()) / (crossings.size() - 1);
+  const double period = 2. * pi / (0.5 * (lo + hi));
+  {
+    std::ofstream series("sloshing_free_elevation.csv");
+    series << "time_s,eta_m\n";
+    for (std::size_t i = 0; i < t.size(); ++i)
+      series << t[i] << "," << eta[i] << "\n";
+  }
   const double T1     = 2. * pi / std::sqrt(g * k1 * std::tanh(k1 * d));
-  std::cout << "free sloshing period " << period << " s, linear theory " << T1 << " s ("
-            << crossings.size() << " crossings)\n";
+  std::cout << "free sloshing period " << period << " s, linear theory " << T1 << " s\n";
   EXPECT_NEAR(T1, 1.1190, 1e-3);
   EXPECT_NEAR(period, T1, 0.03 * T1);
 }

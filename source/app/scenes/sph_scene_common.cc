@@ -6,6 +6,7 @@
 
 #include <omp.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -160,8 +161,8 @@ namespace seiche::app::sph_scene
         {
           const Eigen::Vector3d x = sph::to_3d<dim>(sph.position(i));
           const Eigen::Vector3d u = sph::to_3d<dim>(sph.velocity(i));
-          cloud.positions.push_back({x[0], x[1], x[2]});
-          v.values.push_back({u[0], u[1], u[2]});
+          cloud.positions.push_back(std::array<double, 3>{{x[0], x[1], x[2]}});
+          v.values.push_back(std::array<double, 3>{{u[0], u[1], u[2]}});
           p.values.push_back(sph.pressure(i));
           rho.values.push_back(sph.density(i));
           type.values.push_back(sph.is_fluid(i) ? 0. : 1. + sph.body_index(i));
