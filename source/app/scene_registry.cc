@@ -13,6 +13,15 @@ namespace seiche::app
        "with mesh-convergence series and a yield-margin report",
        &create_load_cell_static_scene},
       {"load-cell reduction", "Craig-Bampton superelement of the load cell (HDF5) with stress modes, for the multibody model", &create_load_cell_reduction_scene},
+      {"sph dam break 2d",
+       "2-D WCSPH dam break (Martin and Moyce): surge front against time",
+       &create_sph_dam_break_scene},
+      {"sph sloshing prescribed 2d",
+       "2-D WCSPH slice of the reference tank under a prescribed sway: P1, P2, tank force",
+       &create_sph_sloshing_prescribed_2d_scene},
+      {"sph sloshing prescribed 3d",
+       "3-D WCSPH reference tank under a prescribed sway: P1, P2, tank force",
+       &create_sph_sloshing_prescribed_3d_scene},
     };
     return scenes;
   }

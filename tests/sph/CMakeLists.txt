@@ -1,0 +1,13 @@
+seiche_add_test(NAME sph_kernels SOURCES kernels_test.cc LIBRARIES seiche_sph TIMEOUT 60)
+seiche_add_test(NAME sph_cell_linked_list SOURCES cell_linked_list_test.cc LIBRARIES seiche_sph
+  TIMEOUT 60)
+seiche_add_test(NAME sph_bad_input SOURCES bad_input_test.cc LIBRARIES seiche_sph TIMEOUT 60)
+seiche_add_test(NAME sph_rigid_body SOURCES rigid_body_test.cc LIBRARIES seiche_sph TIMEOUT 60)
+seiche_add_test(NAME sph_hydrostatic_tank SOURCES hydrostatic_tank_test.cc LIBRARIES seiche_sph
+  TIMEOUT 600)
+seiche_add_test(NAME sph_dam_break SOURCES dam_break_test.cc LIBRARIES seiche_sph TIMEOUT 300)
+seiche_add_test(NAME sph_sloshing SOURCES sloshing_test.cc LIBRARIES seiche_sph
+  LABELS validation TIMEOUT 3600)
+if(TARGET seiche)
+  seiche_add_test(NAME sph_scenes SOURCES sph_scenes_test.cc LIBRARIES seiche_io TIMEOUT 600)
+endif()
