@@ -3,9 +3,10 @@ add_library(seiche_app STATIC
   parameter_file.cc
   parameter_parsing.cc
   scene_registry.cc
-  scenes/load_cell_static_scene.cc)
+  scenes/load_cell_static_scene.cc
+  scenes/platform_solid_scene.cc)
 target_include_directories(seiche_app PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(seiche_app PUBLIC seiche_fe seiche_io)
+target_link_libraries(seiche_app PUBLIC seiche_fe seiche_io seiche_mbd)
 seiche_deal_ii_target(seiche_app)
 
 add_executable(seiche main.cc)

@@ -12,6 +12,10 @@ namespace seiche::app
        "linear-elastic FE model of the S-beam load cell (or any gmsh mesh) under load cases, "
        "with mesh-convergence series and a yield-margin report",
        &create_load_cell_static_scene},
+      {"platform, solid filler",
+       "the rig on the 6-DOF platform with a rigid cargo block in the tank: load-cell forces and "
+       "(with a superelement) hot-spot stresses under a prescribed motion",
+       &create_platform_solid_scene},
     };
     return scenes;
   }

@@ -163,8 +163,8 @@ namespace seiche::mbd
             report.constraint_violation = sys.constraint_violation(t1);
             return true;
           }
-        // Slow contraction: the kept Jacobian is stale, refresh it.
-        if (correction > 0.3 * previous)
+        // Slow contraction: the kept Jacobian is stale (Φ_q turns with the bodies), refresh it.
+        if (correction > 0.1 * previous)
           jacobian_valid = false;
         previous = correction;
       }

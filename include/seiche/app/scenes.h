@@ -6,4 +6,5 @@
 namespace seiche::app
 {
   std::unique_ptr<Scene> create_load_cell_static_scene();
+  std::unique_ptr<Scene> create_platform_solid_scene();
 } // namespace seiche::app
