@@ -39,10 +39,23 @@ namespace seiche::mbd
         }
   }
 
+  ConstraintAssembly::ConstraintAssembly(const unsigned n_equations, const bool with_jacobian,
+                                         const Eigen::VectorXd *lambda, const unsigned n_unknowns)
+    : residual(Eigen::VectorXd::Zero(n_equations))
+    , jacobian_transpose_lambda(Eigen::VectorXd::Zero(lambda ? n_unknowns : 0))
+    , jacobian(with_jacobian)
+    , multipliers(lambda)
+  {}
+
   void ConstraintAssembly::add_jacobian(const unsigned first_row, const Body &body,
                                         const Eigen::Ref<const Eigen::MatrixXd> &block)
   {
     if (body.is_fixed())
+      return;
+    if (multipliers)
+      jacobian_transpose_lambda.segment(body.first_dof(), block.cols()) +=
+        block.transpose() * multipliers->segment(first_row, block.rows());
+    if (!jacobian)
       return;
     for (Eigen::Index j = 0; j < block.cols(); ++j)
       for (Eigen::Index i = 0; i < block.rows(); ++i)

@@ -23,7 +23,7 @@ namespace seiche::mbd
            data.hotspot_stress_modes.rows() != 6 * data.hotspot_positions.rows()))
         throw std::invalid_argument("flexible body '" + name +
                                     "': hot-spot stress modes must be (6 × hot spots) × (12 + k)");
-      return static_cast<unsigned>(n) - 6;
+      return static_cast<unsigned>(n); // frame twist (6) + top node (6) + k modes
     }
   } // namespace
 
@@ -31,12 +31,12 @@ namespace seiche::mbd
                              const double damping_ratio)
     : Body(name, checked_size(name, data))
   {
-    const unsigned n = n_velocities(); // 6 + 6 + k
+    const unsigned n = n_velocities(); // 12 + k, as many as the CB coordinates
     bottom_position  = data.interface_positions.row(0).transpose();
     top_offset       = data.interface_positions.row(1).transpose() - bottom_position;
 
     // T = [S E]: frame twist (v, ω) at the bottom node moves the top node by v + ω × d.
-    Eigen::MatrixXd T = Eigen::MatrixXd::Zero(n + 6, n);
+    Eigen::MatrixXd T = Eigen::MatrixXd::Zero(n, n);
     T.block<6, 6>(0, 0).setIdentity();
     T.block<3, 3>(6, 0).setIdentity();
     T.block<3, 3>(6, 3)  = -skew(top_offset);
@@ -148,7 +148,7 @@ namespace seiche::mbd
 
   Eigen::VectorXd FlexibleBody::craig_bampton_coordinates() const
   {
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(n_velocities() + 6);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(n_velocities());
     q.tail(n_velocities() - 6) = configuration.elastic;
     return q;
   }

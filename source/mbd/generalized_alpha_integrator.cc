@@ -42,15 +42,6 @@ namespace seiche::mbd
             b->mass_matrix() * x.segment(b->first_dof(), b->n_velocities());
       return y;
     }
-
-    Eigen::VectorXd multiply_transpose(const std::vector<Eigen::Triplet<double>> &B,
-                                       const Eigen::VectorXd &lambda, const unsigned n)
-    {
-      Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
-      for (const auto &t : B)
-        y(t.col()) += t.value() * lambda(t.row());
-      return y;
-    }
   } // namespace
 
   void GeneralizedAlphaIntegrator::initialize(const double t0)
@@ -122,7 +113,8 @@ namespace seiche::mbd
       sys.scatter(&Body::velocity, w1);
     };
 
-    double previous = std::numeric_limits<double>::infinity();
+    double previous  = std::numeric_limits<double>::infinity();
+    double violation = 0;
     bool   refreshed = false;
     for (unsigned it = 1; it <= config.max_iterations; ++it)
       {
@@ -137,11 +129,12 @@ namespace seiche::mbd
           }
         ForceAssembly fa(n, 0, 0, false);
         sys.assemble_forces(t1, fa);
-        ConstraintAssembly ca(m);
+        ConstraintAssembly ca(m, false, &lam, n);
         sys.assemble_constraints(t1, ca);
+        violation = m ? ca.residual.lpNorm<Eigen::Infinity>() : 0.0;
 
         Eigen::VectorXd rhs(n + m);
-        rhs.head(n) = -(multiply_mass(sys, wd) - fa.force + multiply_transpose(ca.triplets, lam, n));
+        rhs.head(n) = -(multiply_mass(sys, wd) - fa.force + ca.jacobian_transpose_lambda);
         rhs.tail(m) = -ca.residual / beta_p;
         const Eigen::VectorXd x = kkt.solve(rhs);
         wd += x.head(n);
@@ -160,7 +153,7 @@ namespace seiche::mbd
             t                           = t1;
             report.iterations           = it;
             report.refactorized         = refreshed;
-            report.constraint_violation = sys.constraint_violation(t1);
+            report.constraint_violation = violation;
             return true;
           }
         // Slow contraction: the kept Jacobian is stale (Φ_q turns with the bodies), refresh it.

@@ -24,7 +24,7 @@ namespace seiche::mbd
       {
         ForceAssembly fa(n, 1.0, 0.0, true);
         system.assemble_forces(time, fa);
-        ConstraintAssembly ca(m);
+        ConstraintAssembly ca(m, true, &lambda, n);
         system.assemble_constraints(time, ca);
         if (!kkt.factorize(n, m, fa.triplets, ca.triplets))
           throw std::runtime_error("static equilibrium: singular stiffness at t = " +
@@ -32,9 +32,7 @@ namespace seiche::mbd
                                    " s; a body is held neither by joints nor by force elements "
                                    "(a mechanism has no static equilibrium here)");
         Eigen::VectorXd rhs(n + m);
-        rhs.head(n) = fa.force;
-        for (const auto &t : ca.triplets)
-          rhs(t.col()) -= t.value() * lambda(t.row());
+        rhs.head(n) = fa.force - ca.jacobian_transpose_lambda;
         rhs.tail(m) = -ca.residual;
         const Eigen::VectorXd x = kkt.solve(rhs);
         system.set_configurations(system.configurations(), x.head(n));

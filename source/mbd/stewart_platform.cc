@@ -85,9 +85,13 @@ namespace seiche::mbd
         drivers[i] = &system.add_constraint<DistanceDriver>(
           leg + " actuator", system.ground().marker_at_world(a), plate->marker(g.platform_joints[i]),
           [this, i](const double t) {
-            const LegLengths l = commanded_lengths(t);
-            check_stroke(params.geometry, l, t);
-            return l[i];
+            if (t != cached_time)
+              {
+                cached_lengths = commanded_lengths(t);
+                check_stroke(params.geometry, cached_lengths, t);
+                cached_time = t;
+              }
+            return cached_lengths[i];
           });
       }
   }

@@ -63,24 +63,25 @@ TEST(BadInput, RedundantConstraintsAreNamed)
 
 TEST(BadInput, NewtonFailureReportsTheTime)
 {
-  // A fast-spinning block on a very stiff bushing with a step of a tenth of a revolution:
-  // the rotation per step is far outside what the Newton tangent describes.
-  MultibodySystem system;
-  system.set_gravity({0, 0, -9.81});
-  auto &block = system.add_rigid_body("block", 2.0, box_inertia(2.0, {0.1, 0.2, 0.3}), {0, 0, 0});
-  system.add_force<BushingForce>("mount", system.ground().marker({0, 0, 0}), block.marker({0, 0, 0}),
-                                 BushingProperties::isotropic(1e10, 1e8, 0, 0));
-  system.number_unknowns();
-  block.velocity << 0, 0, 0, 300, 200, 100;
-  IntegratorSettings s;
-  s.time_step      = 5e-3;
-  s.max_iterations = 8;
-  GeneralizedAlphaIntegrator integrator(system, s);
-  integrator.initialize(0);
-  const std::string msg = message_of<std::runtime_error>([&] {
-    for (int i = 0; i < 100; ++i)
+  // A spinning block on a stiff bushing (ω_n ≈ 3200 rad/s in torsion): a step of 1 ms runs,
+  // one of 20 ms (h ω_n ≈ 60) leaves Newton's reach and must stop the run with the time.
+  const auto run = [](const double h) {
+    MultibodySystem system;
+    auto &block = system.add_rigid_body("block", 1.0, 1e-3 * Eigen::Matrix3d::Identity(), {1, 0, 0});
+    system.add_force<BushingForce>("mount", system.ground().marker({1, 0, 0}), block.marker({0, 0, 0}),
+                                   BushingProperties::isotropic(1e6, 1e4, 0, 0));
+    system.number_unknowns();
+    block.velocity << 0, 0, 0, 50, 30, 80;
+    IntegratorSettings s;
+    s.time_step      = h;
+    s.max_iterations = 8;
+    GeneralizedAlphaIntegrator integrator(system, s);
+    integrator.initialize(0);
+    while (integrator.time() < 0.2)
       integrator.step();
-  });
+  };
+  EXPECT_NO_THROW(run(1e-3));
+  const std::string msg = message_of<std::runtime_error>([&] { run(2e-2); });
   EXPECT_TRUE(contains(msg, "did not converge") && contains(msg, "t = ")) << msg;
 }
 

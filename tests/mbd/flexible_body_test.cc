@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <vector>
 
 using namespace seiche::mbd;
@@ -71,6 +72,9 @@ TEST(FlexibleBody, StaticTipLoadReproducesTheFullModel)
       c.load->set({0, 0, F}, Eigen::Vector3d::Zero());
       solve_static_equilibrium(c.system, 0.0);
       const double delta = F * L * L * L / (3 * E * Iy);
+      std::cout << "k = " << k << ": tip deflection error " << c.tip_deflection() / delta - 1
+                << ", root stress error " << c.beam->max_hotspot_von_mises() / (F * L * 0.5 * h / Iy) - 1
+                << std::endl;
       EXPECT_NEAR(c.tip_deflection(), delta, 1e-8 * delta) << "k = " << k;
       const double sigma = F * L * 0.5 * h / Iy;
       EXPECT_NEAR(c.beam->max_hotspot_von_mises(), sigma, 1e-6 * sigma) << "k = " << k;
@@ -117,6 +121,8 @@ TEST(FlexibleBody, FreeVibrationAtTheFirstFrequencyOfTheFullModel)
     }
   ASSERT_GE(crossings.size(), 8u);
   const double f = 0.5 * (crossings.size() - 1) / (crossings.back() - crossings.front());
+  std::cout << "first frequency " << f << " Hz, full model " << f_full << " Hz, error "
+            << f / f_full - 1 << "; energy drift " << c.system.energy().total() / E0 - 1 << std::endl;
   EXPECT_NEAR(f, f_full, 1e-3 * f_full);
   EXPECT_NEAR(c.system.energy().total(), E0, 1e-6 * E0);
 }

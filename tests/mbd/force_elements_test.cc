@@ -110,26 +110,34 @@ TEST(ForceElements, BushingTorsionFrequency)
 
 TEST(ForceElements, ExternalWrenchAcceleratesAFreeBody)
 {
-  // The coupling seam: a constant force and torque set between steps.
-  const double    m = 4.0, J = 0.3, t_end = 0.5;
-  MultibodySystem system;
-  system.set_gravity(Eigen::Vector3d::Zero());
-  auto &body = system.add_rigid_body("tank", m, J * Eigen::Matrix3d::Identity(), {1, 2, 3});
-  auto &load = system.add_force<ExternalWrench>("fluid", body.marker({0, 0, 0}));
-  load.set({8, 0, -4}, {0, 0, 0.6});
-  IntegratorSettings s;
-  s.time_step = 1e-3;
-  GeneralizedAlphaIntegrator integrator(system, s);
-  integrator.initialize(0.0);
-  while (integrator.time() < t_end - 1e-12)
-    integrator.step();
-  const Eigen::Vector3d expected =
-    Eigen::Vector3d(1, 2, 3) + 0.5 * t_end * t_end / m * Eigen::Vector3d(8, 0, -4);
-  EXPECT_LT((body.configuration.position - expected).norm(), 1e-9);
-  const double angle = 0.5 * 0.6 / J * t_end * t_end;
-  EXPECT_NEAR(Eigen::AngleAxisd(body.configuration.orientation).angle(), angle, 1e-9);
-  EXPECT_NEAR(body.angular_velocity_world().z(), 0.6 / J * t_end, 1e-9);
-  EXPECT_NEAR(body.linear_acceleration_world().x(), 8 / m, 1e-9);
+  // The coupling seam: a constant force and torque set between steps. The body spins while it
+  // accelerates, so its body-frame velocity turns: the Lie-group scheme is second-order
+  // accurate there (error ratio 4 when the step is halved), exact for the rotation about a
+  // fixed axis.
+  const double m = 4.0, J = 0.3, t_end = 0.5;
+  const auto   run = [&](const double h) {
+    MultibodySystem system;
+    system.set_gravity(Eigen::Vector3d::Zero());
+    auto &body = system.add_rigid_body("tank", m, J * Eigen::Matrix3d::Identity(), {1, 2, 3});
+    auto &load = system.add_force<ExternalWrench>("fluid", body.marker({0, 0, 0}));
+    load.set({8, 0, -4}, {0, 0, 0.6});
+    IntegratorSettings s;
+    s.time_step = h;
+    GeneralizedAlphaIntegrator integrator(system, s);
+    integrator.initialize(0.0);
+    while (integrator.time() < t_end - 1e-12)
+      integrator.step();
+    const double angle = 0.5 * 0.6 / J * t_end * t_end;
+    EXPECT_NEAR(Eigen::AngleAxisd(body.configuration.orientation).angle(), angle, 1e-9);
+    EXPECT_NEAR(body.angular_velocity_world().z(), 0.6 / J * t_end, 1e-9);
+    EXPECT_NEAR(body.linear_acceleration_world().x(), 8 / m, 1e-6);
+    const Eigen::Vector3d expected =
+      Eigen::Vector3d(1, 2, 3) + 0.5 * t_end * t_end / m * Eigen::Vector3d(8, 0, -4);
+    return (body.configuration.position - expected).norm();
+  };
+  const double coarse = run(2e-3), fine = run(1e-3);
+  EXPECT_LT(fine, 1e-5 * 0.5 * t_end * t_end / m * std::sqrt(80.0));
+  EXPECT_NEAR(coarse / fine, 4.0, 0.5);
 }
 
 TEST(ForceElements, PrismaticDriverForceIsMassTimesAcceleration)

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <vector>
 
 using namespace seiche::mbd;
@@ -82,6 +83,8 @@ namespace
 TEST(Pendulum, PeriodEnergyAndDriftWithoutNumericalDamping)
 {
   const SwingResult r = run(1e-3, 1.0, 10.0);
+  std::cout << "period " << r.period << " s (error " << r.period / 2.3678 - 1 << "), energy drift "
+            << r.energy_drift << " m g L, max |Φ| " << r.max_violation << std::endl;
   EXPECT_NEAR(r.period, 2.3678, 0.001 * 2.3678);
   EXPECT_LT(r.energy_drift, 1e-4);
   EXPECT_LT(r.max_violation, 1e-9);

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 using namespace seiche::mbd;
 
@@ -46,6 +47,8 @@ TEST(PlatformRig, StaticWeightIsCarriedByTheFourCells)
   double       sum = 0;
   for (unsigned i = 0; i < 4; ++i)
     sum += rig.cell_axial_force(i);
+  std::cout << "static: sum of axial forces " << sum << " N, -m g = " << -m * g << " N, error "
+            << sum / (-m * g) - 1 << std::endl;
   EXPECT_NEAR(sum, -m * g, 1e-3 * m * g);
   // Symmetric rig: every cell carries a quarter, in compression.
   for (unsigned i = 0; i < 4; ++i)
@@ -103,6 +106,8 @@ TEST(PlatformRig, SwayingWrenchBalanceIsMassTimesAccelerationMinusGravity)
       max_error   = std::max(max_error, (sum - expected).norm());
       max_force_x = std::max(max_force_x, std::abs(sum.x()));
     }
+  std::cout << "sway: max |Σ F − m (a − g)| = " << max_error << " N = " << max_error / amplitude
+            << " of m A ω² = " << amplitude << " N; peak |Σ F_x| " << max_force_x << " N" << std::endl;
   EXPECT_LT(max_error, 0.01 * amplitude);
   EXPECT_NEAR(max_force_x, amplitude, 0.01 * amplitude);
 }

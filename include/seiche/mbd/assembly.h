@@ -7,7 +7,7 @@
 #include <seiche/mbd/body.h>
 
 #include <Eigen/Dense>
-#include <Eigen/Sparse>
+#include <Eigen/SparseCore>
 
 #include <vector>
 
@@ -38,10 +38,13 @@ namespace seiche::mbd
     bool   tangent;
   };
 
+  /// Φ, and either Φ_q as triplets (for the iteration matrix) or only the product Φ_qᵀλ (for
+  /// the residual of the equations of motion, at every Newton iteration), or both.
   class ConstraintAssembly
   {
   public:
-    explicit ConstraintAssembly(unsigned n_equations) : residual(Eigen::VectorXd::Zero(n_equations)) {}
+    explicit ConstraintAssembly(unsigned n_equations, bool with_jacobian = true,
+                                const Eigen::VectorXd *lambda = nullptr, unsigned n_unknowns = 0);
 
     /// Jacobian block ∂Φ/∂w of equations first_row… with respect to `body`.
     void add_jacobian(unsigned first_row, const Body &body,
@@ -49,5 +52,10 @@ namespace seiche::mbd
 
     Eigen::VectorXd                     residual;
     std::vector<Eigen::Triplet<double>> triplets;
+    Eigen::VectorXd                     jacobian_transpose_lambda; ///< Φ_qᵀλ when λ was given
+
+  private:
+    bool                   jacobian;
+    const Eigen::VectorXd *multipliers;
   };
 } // namespace seiche::mbd

@@ -33,7 +33,7 @@ namespace seiche::mbd
     unsigned iterations          = 0;
     bool     refactorized        = false;
     double   correction          = 0; ///< last configuration correction
-    double   constraint_violation = 0; ///< max |Φ| after the step
+    double   constraint_violation = 0; ///< max |Φ| at the last Newton iterate of the step
   };
 
   class GeneralizedAlphaIntegrator

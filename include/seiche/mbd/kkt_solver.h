@@ -2,7 +2,7 @@
 // Eigen's SparseLU. The symbolic analysis is kept while the sparsity pattern does not change.
 #pragma once
 
-#include <Eigen/Sparse>
+#include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
 #include <vector>

@@ -10,6 +10,7 @@
 #include <seiche/mbd/platform_motion.h>
 #include <seiche/mbd/stewart_kinematics.h>
 
+#include <limits>
 #include <memory>
 
 namespace seiche::mbd
@@ -58,5 +59,8 @@ namespace seiche::mbd
     std::shared_ptr<const PlatformMotion> motion;
     RigidBody                            *plate;
     std::array<DistanceDriver *, 6>       drivers{};
+    /// The six drivers ask for their lengths at the same times: keep the last evaluation.
+    mutable double     cached_time = std::numeric_limits<double>::quiet_NaN();
+    mutable LegLengths cached_lengths{};
   };
 } // namespace seiche::mbd
