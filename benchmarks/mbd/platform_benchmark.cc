@@ -1,7 +1,8 @@
 // Step size and numerical damping against the error of the peak load-cell force and the peak
 // hot-spot stress, for the solid-filler rig swayed as in the paper (A = 0.087 m, T = 1.12 s,
 // C² ramp over the first period), errors against the smallest step; and speed against real
-// time. The flexible cells are a steel bar superelement built as in the tests
+// time, by wall clock and by the process's CPU time (the machine is shared: wall time includes
+// waiting for a core, CPU time is what a free core would take). The flexible cells are a steel bar superelement built as in the tests
 // (beam_superelement.h), a stand-in for the S-beam's. Usage:
 //   mbd_platform_benchmark [periods after the ramp, default 2]
 #include "beam_superelement.h"
@@ -13,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <fstream>
 #include <memory>
@@ -26,7 +28,7 @@ namespace
 
   struct Result
   {
-    double peak_force = 0, peak_stress = 0, wall = 0, simulated = 0;
+    double peak_force = 0, peak_stress = 0, wall = 0, cpu = 0, simulated = 0;
     double iterations_per_step = 0;
   };
 
@@ -41,7 +43,8 @@ namespace
     PlatformRig     rig(system, p,
                     std::make_shared<HarmonicMotion>(std::vector<HarmonicMotion::Term>{{0, A, T, 0}},
                                                      t0, T));
-    const auto start = std::chrono::steady_clock::now();
+    const auto    start     = std::chrono::steady_clock::now();
+    const clock_t cpu_start = std::clock();
     solve_static_equilibrium(system, 0.0);
     IntegratorSettings s;
     s.time_step    = h;
@@ -63,7 +66,8 @@ namespace
               r.peak_stress = std::max(r.peak_stress, c->max_hotspot_von_mises());
           }
       }
-    r.wall                = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.cpu  = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     r.simulated           = integrator.time();
     r.iterations_per_step = double(iterations) / steps;
     return r;
@@ -82,25 +86,29 @@ int main(int argc, char **argv)
 
   std::ofstream csv("mbd_platform_benchmark.csv");
   csv << "cells,time_step_s,rho_infinity,peak_force_N,force_error,peak_stress_Pa,stress_error,"
-         "wall_s,real_time_factor,newton_iterations_per_step\n";
-  std::printf("%-9s %9s %5s %12s %10s %12s %10s %8s %9s %6s\n", "cells", "h [s]", "rho",
-              "peak F [N]", "F error", "peak vm [Pa]", "vm error", "wall [s]", "x real", "it");
+         "wall_s,cpu_s,real_time_factor_wall,real_time_factor_cpu,newton_iterations_per_step\n";
+  std::printf("%-9s %9s %5s %12s %10s %12s %10s %8s %8s %8s %8s %5s\n", "cells", "h [s]", "rho",
+              "peak F [N]", "F error", "peak vm [Pa]", "vm error", "wall [s]", "cpu [s]",
+              "x real", "x r(cpu)", "it");
   for (const bool flexible : {false, true})
     {
       const auto se  = flexible ? cell : nullptr;
       const Result ref = run(se, 1.25e-4, 0.8, periods);
       for (const double rho : {0.8, 0.5})
-        for (const double h : {2.5e-4, 5e-4, 1e-3, 2e-3, 4e-3})
+        for (const double h : {2.5e-4, 5e-4, 1e-3, 2e-3, 4e-3, 8e-3})
           {
             const Result r  = run(se, h, rho, periods);
             const double ef = std::abs(r.peak_force - ref.peak_force) / ref.peak_force;
             const double es = flexible ? std::abs(r.peak_stress - ref.peak_stress) / ref.peak_stress : 0;
-            std::printf("%-9s %9.2e %5.2f %12.5f %10.2e %12.5e %10.2e %8.3f %9.2f %6.2f\n",
+            std::printf("%-9s %9.2e %5.2f %12.5f %10.2e %12.5e %10.2e %8.3f %8.3f %8.2f %8.2f %5.2f\n",
                         flexible ? "flexible" : "rigid", h, rho, r.peak_force, ef, r.peak_stress,
-                        es, r.wall, r.simulated / r.wall, r.iterations_per_step);
+                        es, r.wall, r.cpu, r.simulated / r.wall, r.simulated / r.cpu,
+                        r.iterations_per_step);
+            std::fflush(stdout);
             csv << (flexible ? "flexible" : "rigid") << ',' << h << ',' << rho << ','
                 << r.peak_force << ',' << ef << ',' << r.peak_stress << ',' << es << ','
-                << r.wall << ',' << r.simulated / r.wall << ',' << r.iterations_per_step << '\n';
+                << r.wall << ',' << r.cpu << ',' << r.simulated / r.wall << ','
+                << r.simulated / r.cpu << ',' << r.iterations_per_step << '\n';
           }
     }
   return 0;

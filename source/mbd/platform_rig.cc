@@ -128,10 +128,14 @@ namespace seiche::mbd
           }
         top_nodes[i]       = top_marker;
         cell_axis_local[i] = flexible ? axis_cell : Eigen::Vector3d::UnitZ();
-        system.add_force<BushingForce>(name + " bottom bushing", plate.marker_at_world(bottom),
-                                       bottom_marker, params.bushing);
-        top_bushings[i] = &system.add_force<BushingForce>(
-          name + " top bushing", top_marker, jig_body->marker_at_world(top), params.bushing);
+        // The bushing markers take the cell's axes, so the rig starts unstrained.
+        const Eigen::Matrix3d axes = cell_orientation.toRotationMatrix();
+        system.add_force<BushingForce>(name + " bottom bushing",
+                                       plate.marker_at_world(bottom, axes), bottom_marker,
+                                       params.bushing);
+        top_bushings[i] = &system.add_force<BushingForce>(name + " top bushing", top_marker,
+                                                          jig_body->marker_at_world(top, axes),
+                                                          params.bushing);
       }
   }
 

@@ -2,6 +2,8 @@
 // sum to −(m_jig + m_tank + m_cargo) g; swaying, the sum of the cell wrenches on the jig equals
 // m (a − g⃗), a the prescribed platform acceleration. Masses are computed here from the
 // dimensions (validation.md §1: water 24.55 kg), not taken from the code.
+#include "beam_superelement.h"
+
 #include <seiche/mbd/generalized_alpha_integrator.h>
 #include <seiche/mbd/platform_rig.h>
 #include <seiche/mbd/static_equilibrium.h>
@@ -110,4 +112,38 @@ TEST(PlatformRig, SwayingWrenchBalanceIsMassTimesAccelerationMinusGravity)
             << " of m A ω² = " << amplitude << " N; peak |Σ F_x| " << max_force_x << " N" << std::endl;
   EXPECT_LT(max_error, 0.01 * amplitude);
   EXPECT_NEAR(max_force_x, amplitude, 0.01 * amplitude);
+}
+
+TEST(PlatformRig, FlexibleCellsCarryTheWeightAxially)
+{
+  // Flexible cells from a Craig–Bampton steel bar (12 × 12 mm, 0.0762 m, k = 4 modes) built in
+  // beam_superelement.h: the four axial forces still sum to −m g, and at rest each bar is in
+  // plain compression, σ = F/A at its hot spot (the symmetric rig bends it only slightly).
+  seiche::test_models::BeamSection bar;
+  bar.L = 0.0762;
+  bar.b = bar.h = 0.012;
+  bar.n_elements = 12;
+  RigParameters p = rig_parameters();
+  p.superelement  = std::make_shared<const seiche::io::SuperelementData>(
+    seiche::test_models::reduce(seiche::test_models::assemble_beam(bar), 4));
+  MultibodySystem system;
+  auto rest = std::make_shared<HarmonicMotion>(std::vector<HarmonicMotion::Term>{}, 1.0, 1.0);
+  PlatformRig rig(system, p, rest);
+  solve_static_equilibrium(system, 0.0);
+
+  const double m   = supported_mass_from_dimensions();
+  double       sum = 0;
+  for (unsigned i = 0; i < 4; ++i)
+    {
+      ASSERT_NE(rig.flexible_cell(i), nullptr);
+      sum += rig.cell_axial_force(i);
+      const double sigma = 0.25 * m * g / bar.A();
+      EXPECT_NEAR(rig.flexible_cell(i)->max_hotspot_von_mises(), sigma, 0.01 * sigma)
+        << rig.cell_names[i];
+      EXPECT_LT(rig.flexible_cell(i)->hotspot_stress(0)(0), 0.0) << "compression";
+    }
+  std::cout << "flexible cells, static: sum of axial forces " << sum << " N, error "
+            << sum / (-m * g) - 1 << "; hot-spot stress " << rig.flexible_cell(0)->max_hotspot_von_mises()
+            << " Pa vs F/A " << 0.25 * m * g / bar.A() << " Pa" << std::endl;
+  EXPECT_NEAR(sum, -m * g, 1e-3 * m * g);
 }

@@ -12,7 +12,14 @@
 #include <seiche/io/point_cloud_vtu.h>
 #include <seiche/io/progress_display.h>
 #include <seiche/io/summary_json.h>
-#include <seiche/io/superelement_file.h>
+// The superelement reader comes with the reduction module; until a build has it, the scene
+// runs with rigid cells only and says so when a superelement is asked for.
+#if __has_include(<seiche/io/superelement_file.h>)
+#  include <seiche/io/superelement_file.h>
+#  define SEICHE_HAVE_SUPERELEMENT_FILE 1
+#else
+#  define SEICHE_HAVE_SUPERELEMENT_FILE 0
+#endif
 #include <seiche/mbd/generalized_alpha_integrator.h>
 #include <seiche/mbd/platform_rig.h>
 #include <seiche/mbd/static_equilibrium.h>
@@ -20,6 +27,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
@@ -160,7 +168,7 @@ namespace seiche::app
       prm.leave_subsection();
 
       prm.enter_subsection("Integrator");
-      prm.declare_entry("Time step", "1e-3", Double(0), "Fixed step (s).");
+      prm.declare_entry("Time step", "2e-3", Double(0), "Fixed step (s); 1e-3 to compare with coupled runs.");
       prm.declare_entry("Rho infinity", "0.8", Double(0, 1),
                         "Generalized-α spectral radius at infinite frequency (1: no damping).");
       prm.declare_entry("Output interval", "0.005", Double(0), "CSV rows every ... s.");
@@ -194,10 +202,13 @@ namespace seiche::app
               require(values.size() == 3, "Motion/Harmonic terms",
                       "'" + name + ": amplitude, period, phase'");
               mbd::HarmonicMotion::Term t;
-              t.dof       = static_cast<unsigned>(it - dofs.begin());
-              t.amplitude = std::stod(values[0]);
-              t.period    = std::stod(values[1]);
-              t.phase     = std::stod(values[2]);
+              t.dof = static_cast<unsigned>(it - dofs.begin());
+              const std::vector<double> v =
+                parse_numbers(values[0] + "," + values[1] + "," + values[2],
+                              "Motion/Harmonic terms", 3, 3);
+              t.amplitude = v[0];
+              t.period    = v[1];
+              t.phase     = v[2];
               require(t.period > 0, "Motion/Harmonic terms", "periods > 0");
               c.terms.push_back(t);
             }
@@ -287,8 +298,15 @@ namespace seiche::app
                                                                     motion->offset(t))),
                           t);
       if (c.flexible)
-        superelement = std::make_shared<io::SuperelementData>(
-          io::read_superelement_file(c.superelement_file, io::FullField::read));
+        {
+#if SEICHE_HAVE_SUPERELEMENT_FILE
+          superelement = std::make_shared<io::SuperelementData>(
+            io::read_superelement_file(c.superelement_file, io::FullField::read));
+#else
+          throw std::invalid_argument("parameter 'Load cells/Model': this build has no "
+                                      "superelement reader (reduction module); use 'rigid'");
+#endif
+        }
       config = c;
     }
 
@@ -317,7 +335,8 @@ namespace seiche::app
 
     void PlatformSolidScene::run(const RunContext &context)
     {
-      const auto  wall_start = std::chrono::steady_clock::now();
+      const auto    wall_start = std::chrono::steady_clock::now();
+      const clock_t cpu_start  = std::clock();
       const auto &c          = config;
       const auto &out        = context.output_directory;
 
@@ -468,6 +487,7 @@ namespace seiche::app
       if (hotspots_csv)
         hotspots_csv->flush();
 
+#if SEICHE_HAVE_SUPERELEMENT_FILE
       // The most-stressed cell at its peak, full field from the superelement's vertex modes.
       if (superelement && peak_q.size() > 0 && superelement->field_points.rows() > 0)
         {
@@ -490,10 +510,12 @@ namespace seiche::app
           cloud.vectors = {disp};
           io::write_point_cloud_vtu(out / "peak_cell.vtu", cloud);
         }
+#endif
 
       const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
       const double   t_sim = integrator.time();
+      const double   cpu   = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
       nlohmann::json j;
       const auto     over_T = [&](const double t) { return (t - c.rest) / c.period; };
       if (superelement)
@@ -514,6 +536,7 @@ namespace seiche::app
       j["simulated_time_s"]         = t_sim;
       j["wall_time_s"]              = wall;
       j["real_time_factor"]         = t_sim / wall;
+      j["cpu_time_s"]               = cpu;
       j["total_mass_kg"]            = rig.supported_mass();
       j["motion_start_s"]           = c.rest;
       j["period_s"]                 = c.period;
@@ -547,7 +570,8 @@ namespace seiche::app
                                format_number(over_T(peak_force_time)) + ")"},
         {"static axial force per cell", format_number(0.25 * rig.supported_mass() * 9.81) + " N"},
         {"simulated / wall time", format_number(t_sim) + " s / " + format_number(wall) + " s (" +
-                                    format_number(t_sim / wall) + "× real time)"},
+                                    format_number(t_sim / wall) + "× real time; CPU " +
+                                    format_number(cpu) + " s)"},
         {"time step, ρ∞", format_number(h) + " s, " + format_number(c.integrator.rho_infinity)},
         {"max constraint violation", format_number(max_violation) + " m"}};
       if (superelement)
