@@ -12,14 +12,7 @@
 #include <seiche/io/point_cloud_vtu.h>
 #include <seiche/io/progress_display.h>
 #include <seiche/io/summary_json.h>
-// The superelement reader comes with the reduction module; until a build has it, the scene
-// runs with rigid cells only and says so when a superelement is asked for.
-#if __has_include(<seiche/io/superelement_file.h>)
-#  include <seiche/io/superelement_file.h>
-#  define SEICHE_HAVE_SUPERELEMENT_FILE 1
-#else
-#  define SEICHE_HAVE_SUPERELEMENT_FILE 0
-#endif
+#include <seiche/io/superelement_file.h>
 #include <seiche/mbd/generalized_alpha_integrator.h>
 #include <seiche/mbd/platform_rig.h>
 #include <seiche/mbd/static_equilibrium.h>
@@ -298,15 +291,8 @@ namespace seiche::app
                                                                     motion->offset(t))),
                           t);
       if (c.flexible)
-        {
-#if SEICHE_HAVE_SUPERELEMENT_FILE
-          superelement = std::make_shared<io::SuperelementData>(
-            io::read_superelement_file(c.superelement_file, io::FullField::read));
-#else
-          throw std::invalid_argument("parameter 'Load cells/Model': this build has no "
-                                      "superelement reader (reduction module); use 'rigid'");
-#endif
-        }
+        superelement = std::make_shared<io::SuperelementData>(
+          io::read_superelement_file(c.superelement_file, io::FullField::read));
       config = c;
     }
 
@@ -487,7 +473,6 @@ namespace seiche::app
       if (hotspots_csv)
         hotspots_csv->flush();
 
-#if SEICHE_HAVE_SUPERELEMENT_FILE
       // The most-stressed cell at its peak, full field from the superelement's vertex modes.
       if (superelement && peak_q.size() > 0 && superelement->field_points.rows() > 0)
         {
@@ -510,7 +495,6 @@ namespace seiche::app
           cloud.vectors = {disp};
           io::write_point_cloud_vtu(out / "peak_cell.vtu", cloud);
         }
-#endif
 
       const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
