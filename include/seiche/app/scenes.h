@@ -10,4 +10,5 @@ namespace seiche::app
   std::unique_ptr<Scene> create_sph_dam_break_scene();
   std::unique_ptr<Scene> create_sph_sloshing_prescribed_2d_scene();
   std::unique_ptr<Scene> create_sph_sloshing_prescribed_3d_scene();
+  std::unique_ptr<Scene> create_platform_solid_scene();
 } // namespace seiche::app
