@@ -31,6 +31,12 @@ find_library(GMSH_LIBRARY gmsh REQUIRED)
 option(SEICHE_BUILD_APP "Build the seiche executable (off: only the module libraries and tests)" ON)
 option(SEICHE_NATIVE "Compile the Eigen-only modules with -march=native" ON)
 
+# Eigen's alignment is part of the ABI of every type with fixed-size Eigen members: with
+# -march=native (AVX) it is 32 bytes, without it 16. The mbd and sph modules are built with
+# -march=native, the rest of the project without, and their objects cross module boundaries,
+# so the whole project fixes it at 16 bytes.
+add_compile_definitions(EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
+
 # Flags for the modules that do not use deal.II (mbd, sph): optimised, vectorisable.
 add_library(seiche_fast_flags INTERFACE)
 target_compile_options(seiche_fast_flags INTERFACE

@@ -26,6 +26,3 @@ add_library(seiche_mbd STATIC
   joints/universal_joint.cc)
 target_include_directories(seiche_mbd PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(seiche_mbd PUBLIC Eigen3::Eigen PRIVATE seiche_fast_flags)
-# Eigen's alignment is part of the ABI of every header with Eigen members: fix it for all code
-# that includes mbd headers, whether or not it is compiled with -march=native.
-target_compile_definitions(seiche_mbd PUBLIC EIGEN_MAX_ALIGN_BYTES=32 EIGEN_MAX_STATIC_ALIGN_BYTES=32)
