@@ -21,6 +21,10 @@ namespace seiche::app
       {"sph sloshing prescribed 3d",
        "3-D WCSPH reference tank under a prescribed sway: P1, P2, tank force",
        &create_sph_sloshing_prescribed_3d_scene},
+      {"platform, solid filler",
+       "the rig on the 6-DOF platform with a rigid cargo block in the tank: load-cell forces and "
+       "(with a superelement) hot-spot stresses under a prescribed motion",
+       &create_platform_solid_scene},
     };
     return scenes;
   }
