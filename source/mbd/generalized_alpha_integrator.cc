@@ -188,4 +188,28 @@ namespace seiche::mbd
         << "); the time step is too large for the stiffest element (bushings, elastic modes)";
     throw std::runtime_error(msg.str());
   }
+
+  IntegratorCheckpoint GeneralizedAlphaIntegrator::checkpoint() const
+  {
+    IntegratorCheckpoint c;
+    c.time                = t;
+    c.configurations      = sys.configurations();
+    c.velocity            = sys.gather(&Body::velocity);
+    c.acceleration        = sys.gather(&Body::acceleration);
+    c.pseudo_acceleration = sys.gather(&Body::pseudo_acceleration);
+    c.lambda              = lambda;
+    return c;
+  }
+
+  void GeneralizedAlphaIntegrator::restore(const IntegratorCheckpoint &c)
+  {
+    if (!initialized)
+      throw std::logic_error("integrator: initialize() must be called before restore()");
+    sys.set_configurations(c.configurations, Eigen::VectorXd::Zero(sys.n_unknowns()));
+    sys.scatter(&Body::velocity, c.velocity);
+    sys.scatter(&Body::acceleration, c.acceleration);
+    sys.scatter(&Body::pseudo_acceleration, c.pseudo_acceleration);
+    lambda = c.lambda;
+    t      = c.time;
+  }
 } // namespace seiche::mbd

@@ -36,6 +36,16 @@ namespace seiche::mbd
     double   constraint_violation = 0; ///< max |Φ| after the step
   };
 
+  /// Everything a step reads and writes: the bodies' configurations, velocities, accelerations
+  /// and generalized-α auxiliary variables, the multipliers and the time. Iterated
+  /// co-simulation returns to it to repeat a coupling window.
+  struct IntegratorCheckpoint
+  {
+    double                         time = 0;
+    std::vector<BodyConfiguration> configurations;
+    Eigen::VectorXd                velocity, acceleration, pseudo_acceleration, lambda;
+  };
+
   class GeneralizedAlphaIntegrator
   {
   public:
@@ -47,6 +57,10 @@ namespace seiche::mbd
 
     /// One step of the fixed size; throws std::runtime_error with the time when Newton fails.
     void step();
+
+    /// The state after the last step, and the return to such a state.
+    IntegratorCheckpoint checkpoint() const;
+    void                 restore(const IntegratorCheckpoint &state);
 
     double                    time() const { return t; }
     const StepReport         &last_step() const { return report; }
