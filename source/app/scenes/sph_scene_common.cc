@@ -146,10 +146,8 @@ namespace seiche::app::sph_scene
     return o;
   }
 
-  namespace
-  {
-    template <int dim>
-    void write_particles(const sph::WeaklyCompressibleSPH<dim> &sph,
+  template <int dim>
+  void write_particles(const sph::WeaklyCompressibleSPH<dim> &sph,
                          const std::filesystem::path &file)
     {
       io::PointCloud cloud;
@@ -169,7 +167,6 @@ namespace seiche::app::sph_scene
       cloud.vectors = {v};
       io::write_point_cloud_vtu(file, cloud);
     }
-  } // namespace
 
   template <int dim>
   LoopResult run_time_loop(sph::WeaklyCompressibleSPH<dim> &sph, const double t_end,
@@ -252,6 +249,10 @@ namespace seiche::app::sph_scene
     return j;
   }
 
+  template void write_particles<2>(const sph::WeaklyCompressibleSPH<2> &,
+                                   const std::filesystem::path &);
+  template void write_particles<3>(const sph::WeaklyCompressibleSPH<3> &,
+                                   const std::filesystem::path &);
   template LoopResult run_time_loop<2>(sph::WeaklyCompressibleSPH<2> &, double,
                                        const OutputSettings &, const RunContext &,
                                        const std::string &, const std::function<void(double)> &);

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <functional>
 #include <string>
 
@@ -32,6 +33,11 @@ namespace seiche::app::sph_scene
   /// Subsection `Output`.
   void           declare_output_parameters(dealii::ParameterHandler &prm);
   OutputSettings parse_output_parameters(dealii::ParameterHandler &prm);
+
+  /// All particles (pressure, density, type 0 fluid / 1 + wall body, velocity) as a VTU.
+  template <int dim>
+  void write_particles(const sph::WeaklyCompressibleSPH<dim> &sph,
+                       const std::filesystem::path           &file);
 
   struct LoopResult
   {
