@@ -89,7 +89,7 @@ function(seiche_add_test)
   endif()
 endfunction()
 
-set(_modules io fe reduction mbd sph coupling)
+set(_modules io fe reduction mbd sph coupling assessment)
 if(SEICHE_BUILD_APP)
   list(APPEND _modules app)
 endif()

@@ -25,6 +25,14 @@ namespace seiche::app
        "the rig on the 6-DOF platform with a rigid cargo block in the tank: load-cell forces and "
        "(with a superelement) hot-spot stresses under a prescribed motion",
        &create_platform_solid_scene},
+      {"platform, fluid",
+       "the paper's main case: the rig with the water (2-D SPH slice, whole-tank forces) "
+       "co-simulated with the multibody system, compared with the solid filler; safety, cell "
+       "ratings, bolts and fatigue assessment",
+       &create_platform_fluid_2d_scene},
+      {"platform, fluid 3d",
+       "as 'platform, fluid' with the 3-D SPH tank",
+       &create_platform_fluid_3d_scene},
     };
     return scenes;
   }

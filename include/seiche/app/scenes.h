@@ -10,4 +10,6 @@ namespace seiche::app
   std::unique_ptr<Scene> create_sph_sloshing_prescribed_2d_scene();
   std::unique_ptr<Scene> create_sph_sloshing_prescribed_3d_scene();
   std::unique_ptr<Scene> create_platform_solid_scene();
+  std::unique_ptr<Scene> create_platform_fluid_2d_scene();
+  std::unique_ptr<Scene> create_platform_fluid_3d_scene();
 } // namespace seiche::app

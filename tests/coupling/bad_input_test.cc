@@ -1,0 +1,96 @@
+// Bad input stops before any work with a message naming the parameter.
+#include <seiche/coupling/coupling_settings.h>
+#include <seiche/coupling/tank_fluid.h>
+
+#include <gtest/gtest.h>
+
+#include "../app/run_seiche.h"
+
+using namespace seiche;
+
+namespace
+{
+  template <class F>
+  std::string message_of(F &&f)
+  {
+    try
+      {
+        f();
+      }
+    catch (const std::invalid_argument &e)
+      {
+        return e.what();
+      }
+    return "";
+  }
+} // namespace
+
+TEST(CouplingBadInput, ExchangeIntervalNotAMultipleOfTheStep)
+{
+  coupling::CouplingSettings s;
+  s.multibody_time_step = 1e-3;
+  s.exchange_interval   = 2.5e-3;
+  const std::string m   = message_of([&]() { s.validate(); });
+  EXPECT_NE(m.find("Coupling/Exchange interval"), std::string::npos) << m;
+  EXPECT_NE(m.find("multiple"), std::string::npos) << m;
+  s.exchange_interval = 3e-3;
+  EXPECT_NO_THROW(s.validate());
+  EXPECT_EQ(s.steps_per_exchange(), 3u);
+}
+
+TEST(CouplingBadInput, TankOutsideTheFluidDomain)
+{
+  sph::RectangularTank tank;
+  sph::RigidBodyState  moved;
+  moved.position.x() = 0.3;
+  const Eigen::AlignedBox3d domain(Eigen::Vector3d(-0.6, -1, -0.1), Eigen::Vector3d(0.6, 1, 0.7));
+  EXPECT_NO_THROW(coupling::require_tank_inside_domain(domain, tank, 0.01, 2, {sph::RigidBodyState()},
+                                                       "Coupling/Fluid domain"));
+  const std::string m = message_of([&]() {
+    coupling::require_tank_inside_domain(domain, tank, 0.01, 2, {sph::RigidBodyState(), moved},
+                                         "Coupling/Fluid domain");
+  });
+  EXPECT_NE(m.find("Coupling/Fluid domain"), std::string::npos) << m;
+}
+
+// Through the executable: each case must fail with the parameter named and no output written.
+TEST(CouplingBadInput, SceneRefusesBeforeAnyWork)
+{
+  const auto dir  = testing::fresh_directory("coupling_bad_input");
+  const auto prm  = testing::source_dir() / "prm" / "platform_fluid.prm";
+  const std::string base = testing::read_text(prm);
+  ASSERT_FALSE(base.empty());
+  const auto run_with = [&](const std::string &name, const std::string &text) {
+    const auto file = dir / (name + ".prm");
+    testing::write_text(file, text);
+    return testing::run_seiche(file.string() + " --output " + (dir / name).string());
+  };
+  const auto replace = [&](std::string text, const std::string &from, const std::string &to) {
+    const auto pos = text.find(from);
+    EXPECT_NE(pos, std::string::npos) << from;
+    return pos == std::string::npos ? text : text.replace(pos, from.size(), to);
+  };
+
+  const auto domain = run_with("domain", replace(base, "set Fluid domain         = auto",
+                                                 "set Fluid domain         = -0.5, -1, -0.1, 0.5, 1, 0.8"));
+  EXPECT_NE(domain.exit_code, 0);
+  EXPECT_NE(domain.output.find("Coupling/Fluid domain"), std::string::npos) << domain.output;
+
+  const auto interval = run_with("interval", replace(base, "set Exchange interval    = 1e-3",
+                                                     "set Exchange interval    = 1.5e-3"));
+  EXPECT_NE(interval.exit_code, 0);
+  EXPECT_NE(interval.output.find("Coupling/Exchange interval"), std::string::npos) << interval.output;
+
+  // The whole Fluid section left out.
+  std::string no_fluid = base;
+  const auto  begin    = no_fluid.find("subsection Fluid");
+  const auto  end      = no_fluid.find("end", begin);
+  ASSERT_NE(begin, std::string::npos);
+  no_fluid.erase(begin, end + 3 - begin);
+  const auto missing = run_with("missing", no_fluid);
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.output.find("subsection 'Fluid'"), std::string::npos) << missing.output;
+
+  for (const char *name : {"domain", "interval", "missing"})
+    EXPECT_FALSE(std::filesystem::exists(dir / name / "summary.json")) << name;
+}
