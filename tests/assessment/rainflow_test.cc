@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 using namespace seiche::assessment;
@@ -28,19 +29,26 @@ TEST(Rainflow, ReversalsDropIntermediatePointsAndPlateaus)
   EXPECT_EQ(reversals({0, 1, 2, 2, 3, 1, 0, 0, -1, 4}), (std::vector<double>{0, 3, -1, 4}));
 }
 
-TEST(Rainflow, SineHistoryGivesOneFullCyclePerPeriod)
+TEST(Rainflow, SineHistoryGivesOneCyclePerPeriod)
 {
-  // A sine of amplitude 2 about a mean of 5, 10 periods: 10 cycles of range 4, mean 5
-  // (hand count: every inner loop closes; the ends leave two half cycles).
+  // A sine of amplitude 2 about a mean of 5 over 10 periods, starting at phase 0.3 rad: about
+  // 10 cycles of range 4 in all, as full cycles or pairs of half cycles (E1049 counts ranges
+  // that hold the current starting point as halves); 40 samples a period put the reversals
+  // within 2 (1 − cos(π/40)) = 0.006 of the true peaks. Only the first range is shorter.
   std::vector<double> s;
   for (int i = 0; i <= 10 * 40; ++i)
     s.push_back(5 + 2 * std::sin(2 * M_PI * i / 40.0 + 0.3));
-  double n = 0;
+  double at_range_4 = 0, total = 0;
   for (const auto &c : rainflow_count(s))
     {
-      EXPECT_NEAR(c.range, 4.0, 0.05);
-      EXPECT_NEAR(c.mean, 5.0, 0.05);
-      n += c.count;
+      EXPECT_LE(c.range, 4.0 + 1e-12);
+      if (std::abs(c.range - 4.0) < 0.013)
+        {
+          EXPECT_NEAR(c.mean, 5.0, 0.01);
+          at_range_4 += c.count;
+        }
+      total += c.count;
     }
-  EXPECT_NEAR(n, 10.0, 0.51);
+  EXPECT_GE(at_range_4, 9.5);
+  EXPECT_LE(total, 10.5);
 }
