@@ -56,14 +56,14 @@ TEST(CouplingBadInput, TankOutsideTheFluidDomain)
 // Through the executable: each case must fail with the parameter named and no output written.
 TEST(CouplingBadInput, SceneRefusesBeforeAnyWork)
 {
-  const auto dir  = testing::fresh_directory("coupling_bad_input");
-  const auto prm  = testing::source_dir() / "prm" / "platform_fluid.prm";
-  const std::string base = testing::read_text(prm);
+  const auto dir  = seiche::testing::fresh_directory("coupling_bad_input");
+  const auto prm  = seiche::testing::source_dir() / "prm" / "platform_fluid.prm";
+  const std::string base = seiche::testing::read_text(prm);
   ASSERT_FALSE(base.empty());
   const auto run_with = [&](const std::string &name, const std::string &text) {
     const auto file = dir / (name + ".prm");
-    testing::write_text(file, text);
-    return testing::run_seiche(file.string() + " --output " + (dir / name).string());
+    seiche::testing::write_text(file, text);
+    return seiche::testing::run_seiche(file.string() + " --output " + (dir / name).string());
   };
   const auto replace = [&](std::string text, const std::string &from, const std::string &to) {
     const auto pos = text.find(from);

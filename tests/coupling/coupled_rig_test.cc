@@ -12,7 +12,7 @@ using namespace seiche;
 // and water, m g with m_water = ρ L d B = 24.55 kg (validation.md §1), within 0.5 %.
 TEST(CoupledRig, FluidAtRestCellsCarryTheStaticWeight)
 {
-  testing::CoupledRig r(0.0, 1.12, 10.0, 0.016, coupling::CouplingScheme::explicit_staggered);
+  seiche::testing::CoupledRig r(0.0, 1.12, 10.0, 0.016, coupling::CouplingScheme::explicit_staggered);
   r.driver->start();
   r.driver->run_until(0.3);
   const double water = 1000 * r.length * r.depth * r.breadth;
@@ -33,7 +33,7 @@ TEST(CoupledRig, FluidAtRestCellsCarryTheStaticWeight)
 // the tank the previous window's) and the time discretisation of the cell-force integral.
 TEST(CoupledRig, MomentumBalanceOverExchangeWindows)
 {
-  testing::CoupledRig r(0.03, 1.12, 0.1, 0.016, coupling::CouplingScheme::explicit_staggered);
+  seiche::testing::CoupledRig r(0.03, 1.12, 0.1, 0.016, coupling::CouplingScheme::explicit_staggered);
   r.driver->start();
   auto &jig  = r.rig->jig();
   auto &tank = r.rig->tank();

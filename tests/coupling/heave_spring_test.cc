@@ -1,9 +1,14 @@
 // Added mass and coupling stability (validation.md §7): a 2-D tank of water on a vertical spring
 // oscillates at ω = √(k / (m_tank + m_water)), the water moving with the tank in heave. Explicit
 // staggering has a critical mass ratio (Causin, Gerbeau and Nobile 2005; Förster, Wall and Ramm
-// 2007): with a one-window lag, m_tank ẍ_n = −k x_n − m_water ẍ_{n−1} amplifies by
-// m_water / m_tank per window, so it diverges once the water outweighs the tank. The iterated
-// scheme has no lag and stays stable there.
+// 2007). For an incompressible fluid a one-window lag, m_tank ẍ_n = −k x_n − m_water ẍ_{n−1},
+// amplifies by m_water / m_tank per window; the weakly compressible water instead couples
+// through its acoustic column (stiffness ≈ m_water (π c0 / 2d)²), and the lag destabilises that
+// interface oscillation, ω_f = (π c0 / 2d) √(m_water / m_tank), once ω_f H is of order one.
+// Here c0 = 20 m/s, d = 0.08 m: ω_f H = 393 H √(m_water / m_tank). Measured limits (Δx 10 mm,
+// Δt_mbd 1 ms): with H = 1 ms the explicit scheme is stable at m_water/m_tank = 8 and fails at
+// 20, where the iterated scheme (tolerance 1e-4) fails too; with H = 5 ms (ω_f H = 5.6 at 8)
+// the explicit scheme fails and the iterated one, which has no lag, is stable.
 #include <seiche/coupling/co_simulation_driver.h>
 #include <seiche/coupling/tank_fluid.h>
 #include <seiche/mbd/forces/spring_damper.h>
@@ -31,7 +36,7 @@ namespace
   };
 
   HeaveResult run_heave(const double tank_mass, const coupling::CouplingScheme scheme,
-                        const double duration)
+                        const double duration, const double exchange_interval = 1e-3)
   {
     mbd::MultibodySystem system;
     const double         m_total = tank_mass + water_mass;
@@ -55,7 +60,7 @@ namespace
     const coupling::CoupledBody     body(tank.marker_at_world({0, 0, 0}), load);
 
     sph::FluidParameters fp;
-    fp.particle_spacing = 0.005;
+    fp.particle_spacing = 0.01;
     fp.speed_of_sound   = 20;
     fp.breadth          = breadth;
     sph::RectangularTank rt;
@@ -66,11 +71,12 @@ namespace
       Eigen::AlignedBox3d(Eigen::Vector3d(-0.2, -1, -0.2), Eigen::Vector3d(0.2, 1, 0.4)));
 
     coupling::CouplingSettings cs;
-    cs.multibody_time_step = cs.exchange_interval = 1e-3;
+    cs.multibody_time_step = 1e-3;
+    cs.exchange_interval   = exchange_interval;
     cs.scheme                                     = scheme;
     cs.settling_time                              = 0.3;
     cs.settling_average                           = 0.1;
-    cs.tolerance                                  = 1e-3;
+    cs.tolerance                                  = 1e-4;
     cs.moment_length                              = length;
     coupling::CoSimulationDriver<2> driver(fluid, wall, system, integrator, body, cs);
     driver.start();
@@ -143,14 +149,15 @@ TEST(HeaveSpring, ExplicitStableForAHeavyTank)
 
 TEST(HeaveSpring, LightTankExplicitDivergesIteratedIsStable)
 {
-  // m_water / m_tank = 2: beyond the explicit scheme's critical ratio (1 for a one-window lag).
-  const HeaveResult e = run_heave(0.5 * water_mass, coupling::CouplingScheme::explicit_staggered, 0.6);
-  std::cout << "explicit, m_water/m_tank = 2: growth " << e.amplitude_growth
+  // m_water / m_tank = 8 with a 5 ms window: ω_f H = 5.6, beyond the explicit scheme's limit.
+  const HeaveResult e =
+    run_heave(0.125 * water_mass, coupling::CouplingScheme::explicit_staggered, 0.6, 5e-3);
+  std::cout << "explicit, m_water/m_tank = 8: growth " << e.amplitude_growth
             << (e.failed ? " (stopped)" : "") << std::endl;
   EXPECT_GT(e.amplitude_growth, 10.);
 
-  const HeaveResult i = run_heave(0.5 * water_mass, coupling::CouplingScheme::iterated, 1.3);
-  std::cout << "iterated, m_water/m_tank = 2: f = " << i.measured_frequency << " Hz (theory "
+  const HeaveResult i = run_heave(0.125 * water_mass, coupling::CouplingScheme::iterated, 1.3, 5e-3);
+  std::cout << "iterated, m_water/m_tank = 8: f = " << i.measured_frequency << " Hz (theory "
             << i.expected_frequency << "), growth " << i.amplitude_growth << ", "
             << i.mean_iterations << " passes per window, max residual " << i.max_residual
             << std::endl;
