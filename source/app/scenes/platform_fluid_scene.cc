@@ -110,7 +110,7 @@ namespace seiche::app
     /// The figures of one run (fluid or solid) that the assessment needs.
     struct CaseResult
     {
-      double   peak_vm = 0, peak_time = 0;
+      double   peak_vm = 0, peak_time = 0, peak_vm_with_ramp = 0;
       unsigned peak_cell = 0;
       double   peak_axial = 0, peak_side = 0, peak_mean_f13 = 0, peak_p1 = 0, peak_p2 = 0;
       double   static_axial = 0;
@@ -188,10 +188,14 @@ namespace seiche::app
 
       void commit(const CellSample &s)
       {
-        auto &r = result;
+        auto      &r      = result;
+        const bool steady = s.t >= c.rest + c.ramp_periods * c.period;
         for (unsigned i = 0; i < 4; ++i)
           {
-            if (s.von_mises[i] > r.peak_vm)
+            r.peak_vm_with_ramp = std::max(r.peak_vm_with_ramp, s.von_mises[i]);
+            // The peak is judged after the ramp: the C² envelope's derivatives raise the
+            // acceleration above A ω² for a moment, a start-up device the paper's run lacks.
+            if (steady && s.von_mises[i] > r.peak_vm)
               {
                 r.peak_vm   = s.von_mises[i];
                 r.peak_time = s.t;
@@ -210,7 +214,7 @@ namespace seiche::app
             b.axial           = std::max(b.axial, s.axial[i]);
             b.transverse      = std::max(b.transverse, side);
             b.bending = std::max(b.bending, std::hypot(s.wrench[i].moment.x(), s.wrench[i].moment.y()));
-            if (s.t >= c.rest + c.ramp_periods * c.period)
+            if (steady)
               r.signed_stress[i].push_back((s.axial[i] >= 0 ? 1. : -1.) * s.von_mises[i]);
           }
         r.peak_mean_f13 = std::max(r.peak_mean_f13, std::abs(0.5 * (s.axial[0] + s.axial[2])));
@@ -977,6 +981,9 @@ namespace seiche::app
       j["peak_time_over_T_solid"] =
         solid ? nlohmann::json((solid->peak_time - c.rest) / c.period) : nlohmann::json(nullptr);
       j["peak_phase"]              = over_T - std::floor(over_T);
+      j["peak_von_mises_fluid_with_ramp_Pa"] = fluid.peak_vm_with_ramp;
+      j["peak_von_mises_solid_with_ramp_Pa"] =
+        solid ? nlohmann::json(solid->peak_vm_with_ramp) : nlohmann::json(nullptr);
       j["peak_cell"]               = mbd::PlatformRig::cell_names[fluid.peak_cell];
       j["utilization"]             = utilization;
       j["utilization_ultimate"]    = utilization_ultimate;
