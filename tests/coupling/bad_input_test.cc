@@ -84,7 +84,7 @@ TEST(CouplingBadInput, SceneRefusesBeforeAnyWork)
   // The whole Fluid section left out.
   std::string no_fluid = base;
   const auto  begin    = no_fluid.find("subsection Fluid");
-  const auto  end      = no_fluid.find("end", begin);
+  const auto  end      = no_fluid.find("\nend", begin) + 1;
   ASSERT_NE(begin, std::string::npos);
   no_fluid.erase(begin, end + 3 - begin);
   const auto missing = run_with("missing", no_fluid);
