@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
-# Quick start: install the dependencies, build, and run the main scene to its report.
-# Results land in results/<scene>/ (report.md, summary.json, CSV, VTU/PVD).
+# Quick start: install the dependencies, build, and run the main scene (the coupled rig with
+# the fluid, compared with the solid filler) to its safety assessment, then filter and plot.
+# Results land in results/<scene>/ (report.md, summary.json, CSV, VTU/PVD, PNG).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
-scene=${1:-prm/loadcell_static.prm}
+scene=${1:-prm/platform_fluid.prm}
 build/seiche "$scene" --overwrite
+if [ "$scene" = prm/platform_fluid.prm ]; then
+  /usr/bin/python3 postprocess/plot_rig.py results/platform_fluid
+fi

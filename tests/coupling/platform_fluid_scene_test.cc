@@ -22,7 +22,7 @@ TEST(PlatformFluidScene, CoarseRunRatioAboveOneAndPeakNearMaximumAcceleration)
     ASSERT_NE(pos, std::string::npos) << from;
     prm.replace(pos, from.size(), to);
   };
-  set("set Particle spacing           = 0.008", "set Particle spacing           = 0.016");
+  set("set Particle spacing           = 0.016", "set Particle spacing           = 0.016");
   set("set Periods      = 5", "set Periods      = 2");
   set("set Particle output interval = 0.05", "set Particle output interval = 0");
   set("set Rig VTU interval         = 0.05", "set Rig VTU interval         = 0");
