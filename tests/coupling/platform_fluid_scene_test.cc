@@ -10,6 +10,7 @@
 #include "../app/run_seiche.h"
 
 #include <cmath>
+#include <regex>
 
 TEST(PlatformFluidScene, CoarseRunRatioAboveOneAndPeakNearMaximumAcceleration)
 {
@@ -22,7 +23,8 @@ TEST(PlatformFluidScene, CoarseRunRatioAboveOneAndPeakNearMaximumAcceleration)
     ASSERT_NE(pos, std::string::npos) << from;
     prm.replace(pos, from.size(), to);
   };
-  set("set Particle spacing           = 0.016", "set Particle spacing           = 0.016");
+  prm = std::regex_replace(prm, std::regex("set Particle spacing +=[^\n]*"),
+                           "set Particle spacing = 0.016");
   set("set Periods      = 5", "set Periods      = 2");
   set("set Particle output interval = 0.05", "set Particle output interval = 0");
   set("set Rig VTU interval         = 0.05", "set Rig VTU interval         = 0");
