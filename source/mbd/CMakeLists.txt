@@ -26,6 +26,7 @@ add_library(seiche_mbd STATIC
   joints/universal_joint.cc)
 target_include_directories(seiche_mbd PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(seiche_mbd PUBLIC Eigen3::Eigen PRIVATE seiche_fast_flags)
-# Eigen's alignment is part of the ABI of every header with Eigen members: fix it for all code
-# that includes mbd headers, whether or not it is compiled with -march=native.
-target_compile_definitions(seiche_mbd PUBLIC EIGEN_MAX_ALIGN_BYTES=32 EIGEN_MAX_STATIC_ALIGN_BYTES=32)
+# Eigen's alignment is part of the ABI of every type with Eigen members and of Eigen's heap
+# allocator. The rest of the project compiles without -march=native (16 bytes); keep mbd at 16
+# too, so that its objects and those of io (SuperelementData) cross module boundaries safely.
+target_compile_definitions(seiche_mbd PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
