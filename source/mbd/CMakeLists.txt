@@ -25,8 +25,8 @@ add_library(seiche_mbd STATIC
   joints/spherical_joint.cc
   joints/universal_joint.cc)
 target_include_directories(seiche_mbd PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(seiche_mbd PUBLIC Eigen3::Eigen PRIVATE seiche_fast_flags)
-# Eigen's alignment is part of the ABI of every type with Eigen members and of Eigen's heap
-# allocator. The rest of the project compiles without -march=native (16 bytes); keep mbd at 16
-# too, so that its objects and those of io (SuperelementData) cross module boundaries safely.
-target_compile_definitions(seiche_mbd PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
+target_link_libraries(seiche_mbd PUBLIC Eigen3::Eigen)
+# Optimised, but without seiche_fast_flags' -march=native: Eigen's alignment and heap allocator
+# follow the instruction set (32 bytes with AVX), and mbd's objects (bodies, SuperelementData)
+# cross into code compiled without it (app, io, reduction): mixing the two corrupts the heap.
+target_compile_options(seiche_mbd PRIVATE $<$<CONFIG:Release>:-O3 -fno-math-errno -DNDEBUG>)
