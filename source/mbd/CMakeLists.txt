@@ -25,4 +25,8 @@ add_library(seiche_mbd STATIC
   joints/spherical_joint.cc
   joints/universal_joint.cc)
 target_include_directories(seiche_mbd PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(seiche_mbd PUBLIC Eigen3::Eigen PRIVATE seiche_fast_flags)
+target_link_libraries(seiche_mbd PUBLIC Eigen3::Eigen)
+# Optimised without -march=native: the small dense blocks of mbd gain little from it, and its
+# objects (bodies, SuperelementData) cross into code compiled without it (see the Eigen
+# alignment note in the top-level CMakeLists.txt).
+target_compile_options(seiche_mbd PRIVATE $<$<CONFIG:Release>:-O3 -fno-math-errno -DNDEBUG>)
