@@ -1,5 +1,6 @@
 # The executable: the driver, the scene registry and one file per scene.
 add_library(seiche_app STATIC
+  material_parameters.cc
   parameter_file.cc
   parameter_parsing.cc
   scene_registry.cc

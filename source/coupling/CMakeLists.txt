@@ -6,5 +6,5 @@ add_library(seiche_coupling STATIC
   coupling_settings.cc
   tank_fluid.cc)
 target_include_directories(seiche_coupling PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(seiche_coupling PUBLIC seiche_sph seiche_mbd Eigen3::Eigen
-  PRIVATE seiche_fast_flags)
+target_link_libraries(seiche_coupling PUBLIC seiche_sph seiche_mbd Eigen3::Eigen)
+target_compile_options(seiche_coupling PRIVATE $<$<CONFIG:Release>:-O3 -DNDEBUG>)

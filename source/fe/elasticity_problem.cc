@@ -44,6 +44,23 @@ namespace seiche::fe
       return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
     }
 
+    /// The moment of a remote load about point c: M + (p − c) × F, p its reference point
+    /// (the moment is given about p; without one, p is the centroid c itself).
+    Vector3 moment_about(const RemoteLoad &load, const Vector3 &c)
+    {
+      Vector3 m = load.moment;
+      if (load.reference_point)
+        {
+          Vector3 arm;
+          for (unsigned d = 0; d < 3; ++d)
+            arm[d] = (*load.reference_point)[d] - c[d];
+          const Vector3 extra = cross(arm, load.force);
+          for (unsigned d = 0; d < 3; ++d)
+            m[d] += extra[d];
+        }
+      return m;
+    }
+
     /// Index into a wrench (F_x, F_y, F_z, M_x, M_y, M_z) of rigid mode `mode`.
     template <int dim>
     unsigned int wrench_component(const unsigned int mode)
@@ -577,16 +594,7 @@ namespace seiche::fe
         // Averaging coupling: t = F/A + ω × r with J ω = M_c (moment about the centroid c).
         const Vector3 c    = surface_centroid(load.surface);
         const double  area = surface_area(load.surface);
-        Vector3       m_c  = load.moment;
-        if (load.reference_point)
-          {
-            Vector3 arm;
-            for (unsigned d = 0; d < 3; ++d)
-              arm[d] = (*load.reference_point)[d] - c[d];
-            const Vector3 extra = cross(arm, load.force);
-            for (unsigned d = 0; d < 3; ++d)
-              m_c[d] += extra[d];
-          }
+        const Vector3 m_c  = moment_about(load, c);
         FullMatrix<double>       J(3, 3);
         const types::boundary_id id = boundary_id(load.surface);
         FEFaceValues<dim> fvq(*mapping, *fe, *face_quadrature, update_JxW_values | update_quadrature_points);
@@ -929,16 +937,7 @@ namespace seiche::fe
             for (const auto &load : load_case.remote_loads)
               if (load.coupling == Coupling::rigid && load.surface == rigid_surfaces[s])
                 {
-                  Vector3 m = load.moment;
-                  if (load.reference_point)
-                    {
-                      Vector3 arm;
-                      for (unsigned d = 0; d < 3; ++d)
-                        arm[d] = (*load.reference_point)[d] - c[d];
-                      const Vector3 extra = cross(arm, load.force);
-                      for (unsigned d = 0; d < 3; ++d)
-                        m[d] += extra[d];
-                    }
+                  const Vector3 m = moment_about(load, c);
                   for (unsigned d = 0; d < 3; ++d)
                     {
                       applied.force[d] += load.force[d];

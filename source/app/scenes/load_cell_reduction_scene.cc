@@ -3,6 +3,7 @@
 // the superelement file of the output folder when its input hash matches), writes the
 // superelement HDF5 file, summary.json with the full-vs-reduced frequencies, a VTU of the basis
 // vectors and report.md.
+#include <seiche/app/material_parameters.h>
 #include <seiche/app/parameter_parsing.h>
 #include <seiche/app/scenes.h>
 #include <seiche/fe/gmsh_mesh.h>
@@ -65,14 +66,7 @@ namespace seiche::app
                         "the stress next to a rigid coupling is singular.");
       prm.leave_subsection();
 
-      prm.enter_subsection("Material");
-      prm.declare_entry("Name", "304 stainless steel", Anything(), "");
-      prm.declare_entry("Young's modulus", "198.5e9", Double(), "E (Pa).");
-      prm.declare_entry("Poisson's ratio", "0.294", Double(), "ν (−1 < ν < 0.5).");
-      prm.declare_entry("Density", "7900", Double(), "ρ (kg/m³).");
-      prm.declare_entry("Yield strength", "215e6", Double(), "Pa.");
-      prm.declare_entry("Ultimate strength", "505e6", Double(), "Pa.");
-      prm.leave_subsection();
+      declare_material_parameters(prm);
 
       prm.enter_subsection("Craig-Bampton");
       prm.declare_entry("Bottom interface", "bottom_load", Anything(),
@@ -128,22 +122,7 @@ namespace seiche::app
       fe_settings.load_introduction_distance = prm.get_double("Load introduction distance");
       prm.leave_subsection();
 
-      prm.enter_subsection("Material");
-      material.name              = prm.get("Name");
-      material.youngs_modulus    = prm.get_double("Young's modulus");
-      material.poissons_ratio    = prm.get_double("Poisson's ratio");
-      material.density           = prm.get_double("Density");
-      material.yield_strength    = prm.get_double("Yield strength");
-      material.ultimate_strength = prm.get_double("Ultimate strength");
-      prm.leave_subsection();
-      try
-        {
-          material.check();
-        }
-      catch (const std::invalid_argument &e)
-        {
-          throw std::invalid_argument(std::string("subsection Material: ") + e.what());
-        }
+      material = parse_material_parameters(prm);
 
       prm.enter_subsection("Craig-Bampton");
       cb.bottom_interface        = trim(prm.get("Bottom interface"));

@@ -4,6 +4,7 @@
 // idealised load introductions, whose stress does not converge) raised by the change of the
 // peak between the two finest meshes, so that the discretisation error is on the safe side.
 #include <seiche/app/parameter_parsing.h>
+#include <seiche/app/material_parameters.h>
 #include <seiche/app/scene.h>
 #include <seiche/app/scenes.h>
 #include <seiche/fe/elasticity_problem.h>
@@ -122,14 +123,7 @@ namespace seiche::app
       prm.declare_entry("Write VTU", "true", Bool(), "Write the finest mesh's fields (VTU/PVD).");
       prm.leave_subsection();
 
-      prm.enter_subsection("Material");
-      prm.declare_entry("Name", "304 stainless steel", Anything(), "");
-      prm.declare_entry("Young's modulus", "198.5e9", Double(), "E (Pa).");
-      prm.declare_entry("Poisson's ratio", "0.294", Double(), "ν (−1 < ν < 0.5).");
-      prm.declare_entry("Density", "7900", Double(), "ρ (kg/m³).");
-      prm.declare_entry("Yield strength", "215e6", Double(), "Pa.");
-      prm.declare_entry("Ultimate strength", "505e6", Double(), "Pa.");
-      prm.leave_subsection();
+      declare_material_parameters(prm);
 
       prm.enter_subsection("Supports");
       prm.declare_entry("Clamped surfaces", "bottom_load", Anything(),
@@ -207,22 +201,7 @@ namespace seiche::app
       config.write_vtu                              = prm.get_bool("Write VTU");
       prm.leave_subsection();
 
-      prm.enter_subsection("Material");
-      config.material.name              = prm.get("Name");
-      config.material.youngs_modulus    = prm.get_double("Young's modulus");
-      config.material.poissons_ratio    = prm.get_double("Poisson's ratio");
-      config.material.density           = prm.get_double("Density");
-      config.material.yield_strength    = prm.get_double("Yield strength");
-      config.material.ultimate_strength = prm.get_double("Ultimate strength");
-      prm.leave_subsection();
-      try
-        {
-          config.material.check();
-        }
-      catch (const std::invalid_argument &e)
-        {
-          throw std::invalid_argument(std::string("subsection Material: ") + e.what());
-        }
+      config.material = parse_material_parameters(prm);
 
       prm.enter_subsection("Supports");
       for (const auto &name : split(prm.get("Clamped surfaces"), ','))
