@@ -7,6 +7,7 @@ add_library(seiche_app STATIC
   scenes/load_cell_reduction_scene.cc
   scenes/load_cell_static_scene.cc
   scenes/platform_fluid_scene.cc
+  scenes/platform_parameters.cc
   scenes/platform_solid_scene.cc
   scenes/sph_dam_break_scene.cc
   scenes/sph_scene_common.cc

@@ -7,6 +7,8 @@
 // utilisation of yield and ultimate against the required safety factor, the cells' ratings,
 // the bolts (simplified VDI 2230), fatigue (ASTM E1049 rainflow, Miner) and an optional
 // resolution band from extra runs.
+#include "platform_parameters.h"
+
 #include <seiche/app/parameter_parsing.h>
 #include <seiche/app/scenes.h>
 #include <seiche/assessment/bolt_check.h>
@@ -77,26 +79,9 @@ namespace seiche::app
         c.ramp_periods * c.period);
     }
 
-    template <std::size_t N>
-    std::array<double, N> parse_array(const std::string &text, const std::string &entry)
-    {
-      const std::vector<double> v = parse_numbers(text, entry, N, N);
-      std::array<double, N>     a;
-      std::copy(v.begin(), v.end(), a.begin());
-      return a;
-    }
-
-    Eigen::Vector3d parse_eigen3(const std::string &text, const std::string &entry)
-    {
-      const auto a = parse_array<3>(text, entry);
-      return Eigen::Vector3d(a[0], a[1], a[2]);
-    }
-
-    void require(const bool ok, const std::string &entry, const std::string &expected)
-    {
-      if (!ok)
-        throw std::invalid_argument("parameter '" + entry + "': expected " + expected);
-    }
+    using platform_scene::parse_array;
+    using platform_scene::parse_eigen3;
+    using platform_scene::require;
 
     /// What the cells see at one multibody step.
     struct CellSample
@@ -534,20 +519,7 @@ namespace seiche::app
       prm.declare_entry("Periods", "5", Double(0), "Full periods after the ramp.");
       prm.leave_subsection();
 
-      prm.enter_subsection("Platform");
-      prm.declare_entry("Base radius", "0.5", Double(0), "Radius of the base joint circle (m).");
-      prm.declare_entry("Base joint angles", "-10, 10, 110, 130, 230, 250", Anything(),
-                        "Angles of the six base joints (degrees).");
-      prm.declare_entry("Platform radius", "0.3", Double(0), "Radius of the top joint circle (m).");
-      prm.declare_entry("Platform joint angles", "-50, 50, 70, 170, 190, 290", Anything(),
-                        "Angles of the six platform joints (degrees).");
-      prm.declare_entry("Home height", "0.6", Double(0), "Platform joint plane above the base (m).");
-      prm.declare_entry("Leg stroke", "0.55, 0.85", Anything(), "Minimum, maximum leg length (m).");
-      prm.declare_entry("Cylinder mass", "6", Double(0), "kg per leg.");
-      prm.declare_entry("Rod mass", "3", Double(0), "kg per leg.");
-      prm.declare_entry("Top plate mass", "40", Double(0), "kg.");
-      prm.declare_entry("Top plate size", "0.8, 0.8, 0.03", Anything(), "x, y, thickness (m).");
-      prm.leave_subsection();
+      platform_scene::declare_platform_parameters(prm);
 
       prm.enter_subsection("Rig");
       prm.declare_entry("Cell spacing", "0.8, 0.2", Anything(), "Cell centre distances x, y (m).");
@@ -700,23 +672,7 @@ namespace seiche::app
       require(c.period > 0, "Motion/Period", "a period > 0 s");
       require(c.n_periods > 0, "Motion/Periods", "a number of periods > 0");
 
-      prm.enter_subsection("Platform");
-      auto &sp    = c.rig.platform;
-      sp.geometry = mbd::StewartGeometry::from_circles(
-        prm.get_double("Base radius"),
-        parse_array<6>(prm.get("Base joint angles"), "Platform/Base joint angles"),
-        prm.get_double("Platform radius"),
-        parse_array<6>(prm.get("Platform joint angles"), "Platform/Platform joint angles"),
-        prm.get_double("Home height"));
-      const auto stroke = parse_array<2>(prm.get("Leg stroke"), "Platform/Leg stroke");
-      require(stroke[0] > 0 && stroke[1] > stroke[0], "Platform/Leg stroke", "0 < minimum < maximum");
-      sp.geometry.min_leg_length = stroke[0];
-      sp.geometry.max_leg_length = stroke[1];
-      sp.cylinder_mass           = prm.get_double("Cylinder mass");
-      sp.rod_mass                = prm.get_double("Rod mass");
-      sp.top_plate_mass          = prm.get_double("Top plate mass");
-      sp.top_plate_size = parse_eigen3(prm.get("Top plate size"), "Platform/Top plate size");
-      prm.leave_subsection();
+      c.rig.platform = platform_scene::parse_platform_parameters(prm);
 
       prm.enter_subsection("Rig");
       const auto spacing   = parse_array<2>(prm.get("Cell spacing"), "Rig/Cell spacing");

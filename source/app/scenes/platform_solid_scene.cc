@@ -4,6 +4,8 @@
 // it before any work, runs the integrator from static equilibrium and writes the load-cell
 // forces, hot-spot stresses (flexible cells, through the superelement's stress modes),
 // ParaView files of the rig and of the most-stressed cell at its peak, summary.json and report.md.
+#include "platform_parameters.h"
+
 #include <seiche/app/parameter_parsing.h>
 #include <seiche/app/scene.h>
 #include <seiche/app/scenes.h>
@@ -56,26 +58,9 @@ namespace seiche::app
       return std::make_shared<mbd::HarmonicMotion>(c.terms, c.rest, c.ramp_periods * c.period);
     }
 
-    void require(const bool ok, const std::string &entry, const std::string &expected)
-    {
-      if (!ok)
-        throw std::invalid_argument("parameter '" + entry + "': expected " + expected);
-    }
-
-    template <std::size_t N>
-    std::array<double, N> parse_array(const std::string &text, const std::string &entry)
-    {
-      const std::vector<double> v = parse_numbers(text, entry, N, N);
-      std::array<double, N>     a;
-      std::copy(v.begin(), v.end(), a.begin());
-      return a;
-    }
-
-    Eigen::Vector3d parse_eigen3(const std::string &text, const std::string &entry)
-    {
-      const auto a = parse_array<3>(text, entry);
-      return Eigen::Vector3d(a[0], a[1], a[2]);
-    }
+    using platform_scene::parse_array;
+    using platform_scene::parse_eigen3;
+    using platform_scene::require;
 
     class PlatformSolidScene : public Scene
     {
@@ -114,20 +99,7 @@ namespace seiche::app
                         "to this file's folder; interpolated linearly.");
       prm.leave_subsection();
 
-      prm.enter_subsection("Platform");
-      prm.declare_entry("Base radius", "0.5", Double(0), "Radius of the base joint circle (m).");
-      prm.declare_entry("Base joint angles", "-10, 10, 110, 130, 230, 250", Anything(),
-                        "Angles of the six base joints (degrees), leg order.");
-      prm.declare_entry("Platform radius", "0.3", Double(0), "Radius of the top joint circle (m).");
-      prm.declare_entry("Platform joint angles", "-50, 50, 70, 170, 190, 290", Anything(),
-                        "Angles of the six platform joints (degrees), leg order.");
-      prm.declare_entry("Home height", "0.6", Double(0), "Platform joint plane above the base (m).");
-      prm.declare_entry("Leg stroke", "0.55, 0.85", Anything(), "Minimum, maximum leg length (m).");
-      prm.declare_entry("Cylinder mass", "6", Double(0), "kg per leg.");
-      prm.declare_entry("Rod mass", "3", Double(0), "kg per leg.");
-      prm.declare_entry("Top plate mass", "40", Double(0), "kg.");
-      prm.declare_entry("Top plate size", "0.8, 0.8, 0.03", Anything(), "x, y, thickness (m).");
-      prm.leave_subsection();
+      platform_scene::declare_platform_parameters(prm);
 
       prm.enter_subsection("Rig");
       prm.declare_entry("Cell spacing", "0.8, 0.2", Anything(),
@@ -214,23 +186,7 @@ namespace seiche::app
         }
       prm.leave_subsection();
 
-      prm.enter_subsection("Platform");
-      auto &sp    = c.rig.platform;
-      sp.geometry = mbd::StewartGeometry::from_circles(
-        prm.get_double("Base radius"), parse_array<6>(prm.get("Base joint angles"), "Platform/Base joint angles"),
-        prm.get_double("Platform radius"),
-        parse_array<6>(prm.get("Platform joint angles"), "Platform/Platform joint angles"),
-        prm.get_double("Home height"));
-      const auto stroke = parse_array<2>(prm.get("Leg stroke"), "Platform/Leg stroke");
-      require(stroke[0] > 0 && stroke[1] > stroke[0], "Platform/Leg stroke", "0 < minimum < maximum");
-      sp.geometry.min_leg_length = stroke[0];
-      sp.geometry.max_leg_length = stroke[1];
-      sp.cylinder_mass  = prm.get_double("Cylinder mass");
-      sp.rod_mass       = prm.get_double("Rod mass");
-      sp.top_plate_mass = prm.get_double("Top plate mass");
-      sp.top_plate_size = parse_eigen3(prm.get("Top plate size"), "Platform/Top plate size");
-      require(sp.top_plate_size.minCoeff() > 0, "Platform/Top plate size", "positive sizes");
-      prm.leave_subsection();
+      c.rig.platform = platform_scene::parse_platform_parameters(prm);
 
       prm.enter_subsection("Rig");
       const auto spacing = parse_array<2>(prm.get("Cell spacing"), "Rig/Cell spacing");

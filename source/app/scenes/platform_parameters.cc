@@ -1,0 +1,61 @@
+#include "platform_parameters.h"
+
+#include <stdexcept>
+
+namespace seiche::app::platform_scene
+{
+  void require(const bool ok, const std::string &entry, const std::string &expected)
+  {
+    if (!ok)
+      throw std::invalid_argument("parameter '" + entry + "': expected " + expected);
+  }
+
+  Eigen::Vector3d parse_eigen3(const std::string &text, const std::string &entry)
+  {
+    const auto a = parse_array<3>(text, entry);
+    return Eigen::Vector3d(a[0], a[1], a[2]);
+  }
+
+  void declare_platform_parameters(dealii::ParameterHandler &prm)
+  {
+    using dealii::Patterns::Anything;
+    using dealii::Patterns::Double;
+    prm.enter_subsection("Platform");
+    prm.declare_entry("Base radius", "0.5", Double(0), "Radius of the base joint circle (m).");
+    prm.declare_entry("Base joint angles", "-10, 10, 110, 130, 230, 250", Anything(),
+                      "Angles of the six base joints (degrees), leg order.");
+    prm.declare_entry("Platform radius", "0.3", Double(0), "Radius of the top joint circle (m).");
+    prm.declare_entry("Platform joint angles", "-50, 50, 70, 170, 190, 290", Anything(),
+                      "Angles of the six platform joints (degrees), leg order.");
+    prm.declare_entry("Home height", "0.6", Double(0), "Platform joint plane above the base (m).");
+    prm.declare_entry("Leg stroke", "0.55, 0.85", Anything(), "Minimum, maximum leg length (m).");
+    prm.declare_entry("Cylinder mass", "6", Double(0), "kg per leg.");
+    prm.declare_entry("Rod mass", "3", Double(0), "kg per leg.");
+    prm.declare_entry("Top plate mass", "40", Double(0), "kg.");
+    prm.declare_entry("Top plate size", "0.8, 0.8, 0.03", Anything(), "x, y, thickness (m).");
+    prm.leave_subsection();
+  }
+
+  mbd::StewartPlatformParameters parse_platform_parameters(dealii::ParameterHandler &prm)
+  {
+    mbd::StewartPlatformParameters sp;
+    prm.enter_subsection("Platform");
+    sp.geometry = mbd::StewartGeometry::from_circles(
+      prm.get_double("Base radius"),
+      parse_array<6>(prm.get("Base joint angles"), "Platform/Base joint angles"),
+      prm.get_double("Platform radius"),
+      parse_array<6>(prm.get("Platform joint angles"), "Platform/Platform joint angles"),
+      prm.get_double("Home height"));
+    const auto stroke = parse_array<2>(prm.get("Leg stroke"), "Platform/Leg stroke");
+    require(stroke[0] > 0 && stroke[1] > stroke[0], "Platform/Leg stroke", "0 < minimum < maximum");
+    sp.geometry.min_leg_length = stroke[0];
+    sp.geometry.max_leg_length = stroke[1];
+    sp.cylinder_mass           = prm.get_double("Cylinder mass");
+    sp.rod_mass                = prm.get_double("Rod mass");
+    sp.top_plate_mass          = prm.get_double("Top plate mass");
+    sp.top_plate_size = parse_eigen3(prm.get("Top plate size"), "Platform/Top plate size");
+    require(sp.top_plate_size.minCoeff() > 0, "Platform/Top plate size", "positive sizes");
+    prm.leave_subsection();
+    return sp;
+  }
+} // namespace seiche::app::platform_scene

@@ -1,0 +1,38 @@
+// What the platform scenes (solid filler, fluid) share: the `Platform` subsection of the
+// Stewart–Gough platform and the small parsers of their vector-valued entries.
+#pragma once
+
+#include <seiche/app/parameter_parsing.h>
+#include <seiche/mbd/stewart_platform.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <string>
+
+namespace seiche::app::platform_scene
+{
+  /// Throws std::invalid_argument "parameter 'entry': expected ..." unless ok.
+  void require(bool ok, const std::string &entry, const std::string &expected);
+
+  /// Exactly N comma-separated numbers.
+  template <std::size_t N>
+  std::array<double, N> parse_array(const std::string &text, const std::string &entry)
+  {
+    const std::vector<double> v = parse_numbers(text, entry, N, N);
+    std::array<double, N>     a;
+    std::copy(v.begin(), v.end(), a.begin());
+    return a;
+  }
+
+  Eigen::Vector3d parse_eigen3(const std::string &text, const std::string &entry);
+
+  /// Declare subsection `Platform`: joint circles, home height, leg stroke, masses.
+  void declare_platform_parameters(dealii::ParameterHandler &prm);
+
+  /// Read and check subsection `Platform`.
+  mbd::StewartPlatformParameters parse_platform_parameters(dealii::ParameterHandler &prm);
+} // namespace seiche::app::platform_scene
