@@ -28,14 +28,7 @@ namespace seiche::mbd
                                              const Eigen::Vector3d    &position,
                                              const Eigen::Quaterniond &orientation)
   {
-    check_name(name);
-    auto body = std::make_unique<RigidBody>(name, mass, inertia);
-    body->configuration.position    = position;
-    body->configuration.orientation = orientation.normalized();
-    RigidBody &ref                  = *body;
-    body_list.push_back(std::move(body));
-    numbered = false;
-    return ref;
+    return place(std::make_unique<RigidBody>(name, mass, inertia), position, orientation);
   }
 
   FlexibleBody &MultibodySystem::add_flexible_body(const std::string          &name,
@@ -44,14 +37,8 @@ namespace seiche::mbd
                                                    const Eigen::Vector3d      &position,
                                                    const Eigen::Quaterniond   &orientation)
   {
-    check_name(name);
-    auto body = std::make_unique<FlexibleBody>(name, data, damping_ratio);
-    body->configuration.position    = position;
-    body->configuration.orientation = orientation.normalized();
-    FlexibleBody &ref               = *body;
-    body_list.push_back(std::move(body));
-    numbered = false;
-    return ref;
+    return place(std::make_unique<FlexibleBody>(name, data, damping_ratio), position,
+                 orientation);
   }
 
   Body &MultibodySystem::body(const std::string &name) const

@@ -102,6 +102,19 @@ namespace seiche::mbd
     void            scatter(Eigen::VectorXd Body::*field, const Eigen::VectorXd &values);
 
   private:
+    /// Checks that the name is new, sets the initial pose and appends the body.
+    template <class BodyType>
+    BodyType &place(std::unique_ptr<BodyType> body, const Eigen::Vector3d &position,
+                    const Eigen::Quaterniond &orientation)
+    {
+      check_name(body->name());
+      body->configuration.position    = position;
+      body->configuration.orientation = orientation.normalized();
+      BodyType &ref                   = *body;
+      body_list.push_back(std::move(body));
+      numbered = false;
+      return ref;
+    }
     void check_name(const std::string &name) const;
     void check_membership(const std::string &what, const std::vector<const Body *> &bodies) const;
 
