@@ -21,18 +21,25 @@ namespace seiche::mbd
 
 namespace seiche::mbd::primitives
 {
-  void coincident_points(const MarkerKinematics &ki, const Body &bi, const MarkerKinematics &kj,
-                         const Body &bj, const unsigned row, ConstraintAssembly &assembly)
+  MarkerPair::MarkerPair(const Marker &marker_i, const Marker &marker_j)
+    : bi(*marker_i.body)
+    , bj(*marker_j.body)
+    , ki(bi.marker_kinematics(marker_i))
+    , kj(bj.marker_kinematics(marker_j))
+  {}
+
+  void coincident_points(const MarkerPair &pair, const unsigned row, ConstraintAssembly &assembly)
   {
+    const auto &[bi, bj, ki, kj] = pair;
     assembly.residual.segment<3>(row) = ki.position - kj.position;
     assembly.add_jacobian(row, bi, ki.jacobian.topRows<3>());
     assembly.add_jacobian(row, bj, -kj.jacobian.topRows<3>());
   }
 
-  void perpendicular_axes(const MarkerKinematics &ki, const Body &bi, const int axis_i,
-                          const MarkerKinematics &kj, const Body &bj, const int axis_j,
+  void perpendicular_axes(const MarkerPair &pair, const int axis_i, const int axis_j,
                           const unsigned row, ConstraintAssembly &assembly)
   {
+    const auto &[bi, bj, ki, kj] = pair;
     const Eigen::Vector3d a = ki.orientation.col(axis_i);
     const Eigen::Vector3d b = kj.orientation.col(axis_j);
     // δ(a·b) = (a × b)·(δθ_i − δθ_j)
@@ -42,10 +49,10 @@ namespace seiche::mbd::primitives
     assembly.add_jacobian(row, bj, -axb * kj.jacobian.bottomRows<3>());
   }
 
-  void offset_along_axis(const MarkerKinematics &ki, const Body &bi, const int axis_i,
-                         const MarkerKinematics &kj, const Body &bj, const double value,
+  void offset_along_axis(const MarkerPair &pair, const int axis_i, const double value,
                          const unsigned row, ConstraintAssembly &assembly)
   {
+    const auto &[bi, bj, ki, kj] = pair;
     const Eigen::Vector3d a = ki.orientation.col(axis_i);
     const Eigen::Vector3d d = kj.position - ki.position;
     // δ(a·d) = a·(δx_j − δx_i) + (a × d)·δθ_i

@@ -17,9 +17,7 @@ namespace seiche::mbd
   void PrismaticDriver::evaluate(const double time, const unsigned row,
                                  ConstraintAssembly &assembly) const
   {
-    const MarkerKinematics ki = mi.body->marker_kinematics(mi);
-    const MarkerKinematics kj = mj.body->marker_kinematics(mj);
-    primitives::offset_along_axis(ki, *mi.body, 2, kj, *mj.body, offset_function(time), row,
+    primitives::offset_along_axis(primitives::MarkerPair(mi, mj), 2, offset_function(time), row,
                                   assembly);
   }
 } // namespace seiche::mbd

@@ -6,12 +6,9 @@ namespace seiche::mbd
   void RevoluteJoint::evaluate(double, const unsigned row, ConstraintAssembly &assembly) const
   {
     using namespace primitives;
-    const Body            &bi = *mi.body;
-    const Body            &bj = *mj.body;
-    const MarkerKinematics ki = bi.marker_kinematics(mi);
-    const MarkerKinematics kj = bj.marker_kinematics(mj);
-    coincident_points(ki, bi, kj, bj, row, assembly);
-    perpendicular_axes(ki, bi, 2, kj, bj, 0, row + 3, assembly);
-    perpendicular_axes(ki, bi, 2, kj, bj, 1, row + 4, assembly);
+    const MarkerPair pair(mi, mj);
+    coincident_points(pair, row, assembly);
+    perpendicular_axes(pair, 2, 0, row + 3, assembly);
+    perpendicular_axes(pair, 2, 1, row + 4, assembly);
   }
 } // namespace seiche::mbd

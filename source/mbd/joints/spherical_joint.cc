@@ -6,10 +6,7 @@ namespace seiche::mbd
   void SphericalJoint::evaluate(double, const unsigned row, ConstraintAssembly &assembly) const
   {
     using namespace primitives;
-    const Body            &bi = *mi.body;
-    const Body            &bj = *mj.body;
-    const MarkerKinematics ki = bi.marker_kinematics(mi);
-    const MarkerKinematics kj = bj.marker_kinematics(mj);
-    coincident_points(ki, bi, kj, bj, row, assembly);
+    const MarkerPair pair(mi, mj);
+    coincident_points(pair, row, assembly);
   }
 } // namespace seiche::mbd

@@ -6,11 +6,8 @@ namespace seiche::mbd
   void UniversalJoint::evaluate(double, const unsigned row, ConstraintAssembly &assembly) const
   {
     using namespace primitives;
-    const Body            &bi = *mi.body;
-    const Body            &bj = *mj.body;
-    const MarkerKinematics ki = bi.marker_kinematics(mi);
-    const MarkerKinematics kj = bj.marker_kinematics(mj);
-    coincident_points(ki, bi, kj, bj, row, assembly);
-    perpendicular_axes(ki, bi, 2, kj, bj, 2, row + 3, assembly);
+    const MarkerPair pair(mi, mj);
+    coincident_points(pair, row, assembly);
+    perpendicular_axes(pair, 2, 2, row + 3, assembly);
   }
 } // namespace seiche::mbd
