@@ -3,6 +3,7 @@
 #include <seiche/reduction/reduced_model.h>
 
 #include <deal.II/dofs/dof_tools.h>
+#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/numerics/data_out.h>
 
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -24,10 +26,6 @@ namespace seiche::reduction
   namespace
   {
     using Clock = std::chrono::steady_clock;
-    double seconds_since(const Clock::time_point start)
-    {
-      return std::chrono::duration<double>(Clock::now() - start).count();
-    }
 
     /// Value of the unit rigid motion `mode` (0–2 translations, 3–5 rotations about `node`)
     /// of displacement component c at x.
@@ -77,9 +75,6 @@ namespace seiche::reduction
       throw std::invalid_argument("Craig-Bampton: 'Bottom interface' and 'Top interface' must "
                                   "name two different surfaces (got '" + bottom_interface +
                                   "' and '" + top_interface + "')");
-    if (coupling != fe::Coupling::rigid)
-      throw std::invalid_argument("Craig-Bampton: 'Coupling' = averaging is not implemented; "
-                                  "use rigid");
     if (!(shift_frequency_Hz > 0))
       throw std::invalid_argument("Craig-Bampton: 'Shift frequency' must be positive (the shift "
                                   "is σ = −(2π f)²)");
@@ -103,9 +98,15 @@ namespace seiche::reduction
     parameters.check();
   }
 
+  void CraigBamptonBasis::record(const std::string &phase, const Stopwatch &start)
+  {
+    wall_times[phase] = std::chrono::duration<double>(Clock::now() - start.wall).count();
+    cpu_times[phase]  = double(std::clock() - start.cpu) / CLOCKS_PER_SEC;
+  }
+
   void CraigBamptonBasis::setup_system()
   {
-    const auto start = Clock::now();
+    Stopwatch start;
     elasticity = std::make_unique<fe::ElasticityProblem<3>>(triangulation, groups, material,
                                                             fe_settings);
     // Both interface surfaces rigidly coupled: their DOFs are constrained, i.e. boundary DOFs
@@ -128,12 +129,15 @@ namespace seiche::reduction
           component[idx[i]] = elasticity->get_fe().system_to_component_index(i).first;
       }
 
+    // The DoFs of rigidly coupled surfaces are boundary DoFs; those of averaging surfaces stay
+    // interior and carry the six constraints W_s u = q_s.
     interface_of.assign(n_dofs, -1);
     for (unsigned int s = 0; s < 2; ++s)
       {
-        for (const auto d : elasticity->surface_dofs(surfaces[s]))
-          if (interface_of[d] == -1)
-            interface_of[d] = static_cast<int>(s);
+        if (is_rigid(s))
+          for (const auto d : elasticity->surface_dofs(surfaces[s]))
+            if (interface_of[d] == -1)
+              interface_of[d] = static_cast<int>(s);
         const fe::Vector3 c = elasticity->surface_centroid(surfaces[s]);
         nodes[s]            = {c[0], c[1], c[2]};
       }
@@ -143,29 +147,101 @@ namespace seiche::reduction
         interior.push_back(d);
     // ARPACK needs n_modes < interior DOFs; the Lanczos space is larger still but the solver
     // falls back to a dense eigensolver on problems that small.
-    if (parameters.n_modes + 1 >= interior.size())
+    const unsigned int n_constraints = 6 * (!is_rigid(0) + !is_rigid(1));
+    if (parameters.n_modes + n_constraints + 1 >= interior.size())
       throw std::invalid_argument("Craig-Bampton: 'Number of modes' k = " +
                                   std::to_string(parameters.n_modes) +
                                   " is not below the number of interior DOFs (" +
-                                  std::to_string(interior.size()) +
+                                  std::to_string(interior.size() - n_constraints) +
                                   "): refine the mesh or ask for fewer modes");
-    wall_times["setup"] = seconds_since(start);
+    compute_averaging_matrices();
+    record("setup", start);
+  }
+
+  void CraigBamptonBasis::compute_averaging_matrices()
+  {
+    // W_s of the averaging coupling (RBE3, unit weight per area), by the face quadrature of
+    // fe's averaging remote load, whose load vector is W_sᵀ (F, M) (fe/load_case.h):
+    // translation rows (1/A) ∫ φ_i dA, rotation rows J⁻¹ ∫ r × φ_i dA.
+    const auto &fe      = elasticity->get_fe();
+    const unsigned int degree = fe_settings.degree;
+    std::unique_ptr<Quadrature<2>> quadrature;
+    if (elasticity->is_simplex_mesh())
+      quadrature = std::make_unique<QGaussSimplex<2>>(degree + 1);
+    else
+      quadrature = std::make_unique<QGauss<2>>(degree + 1);
+    FEFaceValues<3> fv(elasticity->get_mapping(), fe, *quadrature,
+                       update_values | update_JxW_values | update_quadrature_points);
+    const unsigned int                   n = fe.n_dofs_per_cell();
+    std::vector<types::global_dof_index> idx(n);
+    for (unsigned int s = 0; s < 2; ++s)
+      {
+        averaging[s].resize(0, 0);
+        if (is_rigid(s))
+          continue;
+        const auto id = static_cast<types::boundary_id>(groups.boundary_id(surfaces[s]));
+        double          area = 0;
+        Eigen::Matrix3d J    = Eigen::Matrix3d::Zero();
+        Eigen::MatrixXd W    = Eigen::MatrixXd::Zero(6, interface_of.size());
+        for (const auto &cell : elasticity->get_dof_handler().active_cell_iterators())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
+              {
+                fv.reinit(cell, f);
+                cell->get_dof_indices(idx);
+                for (const unsigned int q : fv.quadrature_point_indices())
+                  {
+                    const Eigen::Vector3d r =
+                      Eigen::Vector3d(fv.quadrature_point(q)[0], fv.quadrature_point(q)[1],
+                                      fv.quadrature_point(q)[2]) - nodes[s];
+                    const double dA = fv.JxW(q);
+                    area += dA;
+                    J += (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose()) * dA;
+                    for (unsigned int i = 0; i < n; ++i)
+                      {
+                        const double phi = fv.shape_value(i, q) * dA;
+                        if (phi == 0)
+                          continue;
+                        const unsigned int c = fe.system_to_component_index(i).first;
+                        W(c, idx[i]) += phi;
+                        W.block<3, 1>(3, idx[i]) += phi * r.cross(Eigen::Vector3d::Unit(c));
+                      }
+                  }
+              }
+        W.topRows(3) /= area;
+        W.bottomRows(3) = J.inverse() * W.bottomRows(3);
+        averaging[s] = std::move(W);
+      }
+  }
+
+  Eigen::MatrixXd
+  CraigBamptonBasis::interior_constraints(const std::vector<unsigned int> &surfaces_) const
+  {
+    std::vector<unsigned int> held;
+    for (const unsigned int s : surfaces_)
+      if (!is_rigid(s))
+        held.push_back(s);
+    Eigen::MatrixXd G(6 * held.size(), interior.size());
+    for (unsigned int h = 0; h < held.size(); ++h)
+      for (unsigned int j = 0; j < interior.size(); ++j)
+        G.block<6, 1>(6 * h, j) = averaging[held[h]].col(interior[j]);
+    return G;
   }
 
   void CraigBamptonBasis::assemble()
   {
-    auto start = Clock::now();
+    Stopwatch start;
     elasticity->assemble_system();
     elasticity->assemble_mass_matrix();
     K                      = to_eigen(elasticity->get_stiffness_matrix());
     M                      = to_eigen(elasticity->get_mass_matrix());
     K_ii                   = project(K, {});
     M_ii                   = project(M, {});
-    wall_times["assembly"] = seconds_since(start);
+    record("assembly", start);
 
-    start           = Clock::now();
+    start = Stopwatch();
     interior_solver = std::make_unique<ShiftInvertEigensolver>(K_ii, M_ii, shift);
-    wall_times["factorisation"] = seconds_since(start);
+    record("factorisation", start);
   }
 
   SparseMatrix CraigBamptonBasis::prolongation(const std::vector<unsigned int> &masters) const
@@ -220,30 +296,41 @@ namespace seiche::reduction
 
   void CraigBamptonBasis::compute_constraint_modes()
   {
-    const auto start = Clock::now();
-    // Ψ_j = R_j on its surface, −K_ii⁻¹ K_ib R_j inside, zero on the other surface.
+    Stopwatch start;
+    // Rigid interface s: Ψ_j = R_j on its surface, the interior from K_ii u = −K_ib R_j.
+    // Averaging interface s: the interior from [K_ii Wᵀ; W 0] [u; μ] = [0; e_j]. In both, the
+    // other interface is held (its surface at rest, or W u = 0).
     basis = Eigen::MatrixXd::Zero(interface_of.size(), n_basis_vectors());
-    Eigen::MatrixXd rhs(interior.size(), 12);
+    const Eigen::MatrixXd G = interior_constraints({0, 1});
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(interior.size(), 12);
+    Eigen::MatrixXd g   = Eigen::MatrixXd::Zero(G.rows(), 12);
     for (unsigned int s = 0; s < 2; ++s)
       for (unsigned int r = 0; r < 6; ++r)
         {
-          const unsigned int    j  = 6 * s + r;
+          const unsigned int j = 6 * s + r;
+          if (!is_rigid(s))
+            {
+              g(is_rigid(0) ? r : j, j) = 1; // rows of W_s in G: bottom first
+              continue;
+            }
           const Eigen::VectorXd ub = rigid_field(s, r);
           const Eigen::VectorXd f  = K * ub;
           for (unsigned int i = 0; i < interior.size(); ++i)
             rhs(i, j) = -f[interior[i]];
           basis.col(j) = ub;
         }
-    const Eigen::MatrixXd inner = interior_solver->solve_stiffness(rhs);
+    const Eigen::MatrixXd inner =
+      BorderedModel(*interior_solver, {}, {}, G).solve_stiffness(rhs, g);
     for (unsigned int i = 0; i < interior.size(); ++i)
       basis.block(interior[i], 0, 1, 12) = inner.row(i);
-    wall_times["constraint modes"] = seconds_since(start);
+    record("constraint modes", start);
   }
 
   void CraigBamptonBasis::compute_normal_modes()
   {
-    const auto       start = Clock::now();
-    const EigenPairs modes = interior_solver->solve(parameters.n_modes);
+    Stopwatch start;
+    const EigenPairs modes =
+      BorderedModel(*interior_solver, {}, {}, interior_constraints({0, 1})).solve(parameters.n_modes);
     frequencies_Hz.resize(parameters.n_modes);
     for (unsigned int m = 0; m < parameters.n_modes; ++m)
       {
@@ -251,15 +338,12 @@ namespace seiche::reduction
         for (unsigned int i = 0; i < interior.size(); ++i)
           basis(interior[i], 12 + m) = modes.eigenvectors(i, m);
       }
-    // The interior factorisation is not needed after Ψ and Φ; its memory (gigabytes on the
-    // load cell) goes before the reference problems are factorised.
-    interior_solver.reset();
-    wall_times["eigen-solve"] = seconds_since(start);
+    record("eigen-solve", start);
   }
 
   void CraigBamptonBasis::compute_reduced_matrices()
   {
-    const auto      start = Clock::now();
+    Stopwatch start;
     const Eigen::MatrixXd KT = K * basis, MT = M * basis;
     K_hat = basis.transpose() * KT;
     M_hat = basis.transpose() * MT;
@@ -276,7 +360,7 @@ namespace seiche::reduction
     rigid_flexible_coupling = R.transpose() * M_hat.rightCols(n_basis_vectors() - 6);
 
     std::tie(orthonormal_basis, orthonormal_frequencies_Hz) = orthonormalised_basis(K_hat, M_hat);
-    wall_times["reduced matrices"] = seconds_since(start);
+    record("reduced matrices", start);
   }
 
   Eigen::VectorXd CraigBamptonBasis::unit_load_coordinates(const unsigned int s,
@@ -291,15 +375,19 @@ namespace seiche::reduction
 
   void CraigBamptonBasis::compute_stress_modes()
   {
-    const auto         start = Clock::now();
+    Stopwatch start;
     const unsigned int nb    = n_basis_vectors();
 
-    // Load-introduction zones of the two couplings, as ElasticityProblem draws them: the
+    // Load-introduction zones of the rigid couplings, as ElasticityProblem draws them: the
     // bounding boxes of the surfaces, widened by the load-introduction distance.
+    // Averaging couplings spread their forces as tractions and need no such zone (fe draws
+    // none for them either).
     std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> zones;
-    for (const auto &surface : surfaces)
+    for (unsigned int s = 0; s < 2; ++s)
       {
-        const auto id = static_cast<types::boundary_id>(groups.boundary_id(surface));
+        if (!is_rigid(s))
+          continue;
+        const auto id = static_cast<types::boundary_id>(groups.boundary_id(surfaces[s]));
         Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
         for (const auto &face : triangulation.active_face_iterators())
           if (face->at_boundary() && face->boundary_id() == id)
@@ -418,48 +506,65 @@ namespace seiche::reduction
     if (hotspots.empty())
       throw std::runtime_error("Craig-Bampton: every vertex lies in a load-introduction zone; "
                                "reduce the load-introduction distance");
-    wall_times["stress modes"] = seconds_since(start);
+    record("stress modes", start);
   }
 
   void CraigBamptonBasis::compute_reference_frequencies()
   {
-    const auto         start = Clock::now();
+    Stopwatch start;
     const unsigned int n     = parameters.n_reference_frequencies;
     references               = ReferenceFrequencies();
     if (n == 0)
-      return;
-    // Full model with the bottom surface held and the top surface moving rigidly with its
-    // free node; and with both surfaces rigid and nothing held (six rigid modes dropped).
+      {
+        interior_solver.reset();
+        return;
+      }
+    for (const bool bottom_held : {true, false})
+      (bottom_held ? references.reduced_fixed_free : references.reduced_free) =
+        reduced_frequencies_Hz(K_hat, M_hat, bottom_held, n);
+    // Modal stress recovery: the first reduced fixed–free modes (bottom coordinates zero),
+    // mass-normalised, expanded through T.
+    const Eigen::Index n_free = n_basis_vectors() - 6;
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> reduced(
+      K_hat.bottomRightCorner(n_free, n_free), M_hat.bottomRightCorner(n_free, n_free));
+    const unsigned int n_stress = std::min<unsigned int>({3, n, static_cast<unsigned int>(n_free)});
+    for (unsigned int j = 0; j < n_stress; ++j)
+      references.reduced_fixed_free_peak_stress.push_back(
+        peak_von_mises(basis.rightCols(n_free) * reduced.eigenvectors().col(j)));
+    if (!parameters.full_model_references)
+      {
+        interior_solver.reset();
+        record("reduced references", start);
+        return;
+      }
+    // Full model with the bottom interface held and the top free, and with nothing held (six
+    // rigid modes dropped), on the interior factorisation: the nodes of free rigid interfaces
+    // are extension DOFs, a held averaging interface is a constraint; a held rigid interface
+    // is held already (its DOFs are not interior), a free averaging one is simply free.
     for (const bool bottom_held : {true, false})
       {
-        const std::vector<unsigned int> masters =
-          bottom_held ? std::vector<unsigned int>{1} : std::vector<unsigned int>{0, 1};
-        const SparseMatrix           P = prolongation(masters);
-        const SparseMatrix           A = project(K, masters), B = project(M, masters);
-        const ShiftInvertEigensolver solver(A, B, shift);
-        const unsigned int           skip  = bottom_held ? 0 : 6;
-        const EigenPairs             pairs = solver.solve(n + skip);
+        std::vector<unsigned int> masters;
+        for (unsigned int s = bottom_held ? 1 : 0; s < 2; ++s)
+          if (is_rigid(s))
+            masters.push_back(s);
+        const SparseMatrix  P = prolongation(masters);
+        const BorderedModel model(*interior_solver,
+                                  masters.empty() ? SparseMatrix() : project(K, masters),
+                                  masters.empty() ? SparseMatrix() : project(M, masters),
+                                  interior_constraints(bottom_held ? std::vector<unsigned int>{0}
+                                                                   : std::vector<unsigned int>{}));
+        const unsigned int skip  = bottom_held ? 0 : 6;
+        const EigenPairs   pairs = model.solve(n + skip);
         auto &full = bottom_held ? references.full_fixed_free : references.full_free;
         for (unsigned int j = skip; j < n + skip; ++j)
           full.push_back(frequency_Hz(pairs.eigenvalues[j]));
-        (bottom_held ? references.reduced_fixed_free : references.reduced_free) =
-          reduced_frequencies_Hz(K_hat, M_hat, bottom_held, n);
-        if (!bottom_held)
-          continue;
-        // Modal stress recovery: the reduced fixed–free modes (bottom coordinates zero)
-        // expanded through T, against the full model's modes; both mass-normalised.
-        const Eigen::Index n_free = n_basis_vectors() - 6;
-        Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> reduced(
-          K_hat.bottomRightCorner(n_free, n_free), M_hat.bottomRightCorner(n_free, n_free));
-        for (unsigned int j = 0; j < std::min<unsigned int>({3, n, static_cast<unsigned int>(n_free)}); ++j)
-          {
+        if (bottom_held)
+          for (unsigned int j = 0; j < n_stress; ++j)
             references.full_fixed_free_peak_stress.push_back(
               peak_von_mises(P * pairs.eigenvectors.col(j)));
-            references.reduced_fixed_free_peak_stress.push_back(
-              peak_von_mises(basis.rightCols(n_free) * reduced.eigenvectors().col(j)));
-          }
       }
-    wall_times["reference frequencies"] = seconds_since(start);
+    interior_solver.reset();
+    record("reference frequencies", start);
   }
 
   void CraigBamptonBasis::run()
@@ -533,7 +638,11 @@ namespace seiche::reduction
     data.total_mass                   = total_mass;
     data.center_of_mass               = center_of_mass;
     data.inertia_about_center_of_mass = inertia_about_center_of_mass;
-    data.coupling                     = "rigid";
+    const auto name = [](const fe::Coupling c) { return c == fe::Coupling::rigid ? "rigid" : "averaging"; };
+    data.coupling = parameters.couplings[0] == parameters.couplings[1]
+                      ? std::string(name(parameters.couplings[0]))
+                      : std::string("bottom ") + name(parameters.couplings[0]) + ", top " +
+                          name(parameters.couplings[1]);
     data.rigid_mass_matrix            = rigid_mass_matrix;
     data.rigid_flexible_coupling      = rigid_flexible_coupling;
     data.orthonormal_basis            = orthonormal_basis;

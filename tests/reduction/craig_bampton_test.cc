@@ -322,7 +322,194 @@ TEST_F(Cantilever, BadInputIsRefused)
     {
       EXPECT_NE(std::string(e.what()).find("top_lod"), std::string::npos) << e.what();
     }
-  CraigBamptonParameters averaging;
-  averaging.coupling = fe::Coupling::averaging;
-  EXPECT_THROW(build(averaging), std::invalid_argument);
+  CraigBamptonParameters same;
+  same.top_interface = same.bottom_interface;
+  EXPECT_THROW(build(same), std::invalid_argument);
+}
+
+// The averaging (RBE3-like) coupling: the interface node moves with the surface's mean
+// translation and least-squares rotation about its centroid; the surface is otherwise free.
+namespace
+{
+  constexpr auto rigid = fe::Coupling::rigid, averaging = fe::Coupling::averaging;
+
+  std::unique_ptr<CraigBamptonBasis> make_basis(const dealii::Triangulation<3> &tria,
+                                                const fe::PhysicalGroups       &groups,
+                                                const fe::Coupling bottom, const fe::Coupling top)
+  {
+    CraigBamptonParameters p;
+    p.n_modes                 = k_max;
+    p.n_reference_frequencies = 6;
+    p.couplings               = {{bottom, top}};
+    auto b = std::make_unique<CraigBamptonBasis>(tria, groups, fe::IsotropicElasticMaterial(),
+                                                 fe_settings(), p);
+    b->run();
+    return b;
+  }
+
+  Eigen::VectorXd to_eigen(const dealii::TrilinosWrappers::MPI::Vector &v)
+  {
+    Eigen::VectorXd u(v.size());
+    for (unsigned int i = 0; i < v.size(); ++i)
+      u[i] = v[i];
+    return u;
+  }
+
+  fe::LoadCase unit_averaging_load(const std::string &surface, const unsigned int j)
+  {
+    fe::LoadCase   load;
+    fe::RemoteLoad remote;
+    remote.surface  = surface;
+    remote.coupling = fe::Coupling::averaging;
+    (j < 3 ? remote.force : remote.moment)[j % 3] = 1.0;
+    load.remote_loads = {remote};
+    return load;
+  }
+
+  double peak_at_hot_spots(const CraigBamptonBasis &b, const Eigen::VectorXd &q)
+  {
+    double peak = 0;
+    for (const auto &h : b.hot_spots())
+      {
+        const Eigen::VectorXd s = h.stress_modes * q;
+        peak = std::max(peak, fe::von_mises({{s[0], s[1], s[2], s[3], s[4], s[5]}}));
+      }
+    return peak;
+  }
+} // namespace
+
+// W_s is the transpose of the statically equivalent traction of fe's averaging remote load:
+// W_sᵀ e_j is the load vector of a unit force (j < 3) or moment about the centroid.
+TEST_F(Cantilever, AveragingWeightsAreTheTransposeOfFeAveragingLoads)
+{
+  const auto b = make_basis(tria, groups, averaging, averaging);
+  auto      &fe_problem = b->fe_problem();
+  for (unsigned int s = 0; s < 2; ++s)
+    for (unsigned int j = 0; j < 6; ++j)
+      {
+        const Eigen::VectorXd f =
+          to_eigen(fe_problem.assemble_load_vector(unit_averaging_load(s == 0 ? "bottom_load" : "top_load", j)));
+        const Eigen::VectorXd w = b->averaging_matrix(s).row(j).transpose();
+        EXPECT_LT((w - f).norm(), 1e-12 * f.norm()) << "surface " << s << ", component " << j;
+      }
+}
+
+// Static exactness with an averaging top interface: bottom clamped (rigid coupling held), unit
+// force or moment through the averaging coupling on top, against fe's averaging static solve
+// (CG on the full model): the top node's motion W_top u and the peak von Mises.
+TEST_F(Cantilever, AveragingStaticResponseToInterfaceLoadsIsExact)
+{
+  const auto b = make_basis(tria, groups, rigid, averaging);
+  fe::ElasticityProblem<3> direct(tria, groups, fe::IsotropicElasticMaterial(), fe_settings());
+  fe::Support              clamp;
+  clamp.surface = "bottom_load";
+  direct.setup_system({clamp}, {});
+  direct.assemble_system();
+  for (unsigned int j = 0; j < 6; ++j)
+    {
+      const fe::StaticSolution solution = direct.solve(unit_averaging_load("top_load", j));
+      const Eigen::VectorXd    u        = to_eigen(solution.displacement);
+      const Eigen::VectorXd    u_direct = b->averaging_matrix(1) * u;
+      const Eigen::VectorXd    q        = b->unit_load_coordinates(1, j);
+      const double error = (q.segment<6>(6) - u_direct).norm() / u_direct.norm();
+      const double stress_error =
+        std::abs(peak_at_hot_spots(*b, q) - solution.peak_body.von_mises) / solution.peak_body.von_mises;
+      std::cout << "averaging unit load " << j << ": interface displacement error " << error
+                << ", peak von Mises error " << stress_error << std::endl;
+      EXPECT_LT(error, 1e-6) << "load " << j;
+      EXPECT_LT(stress_error, 1e-4) << "load " << j;
+    }
+}
+
+// Both interfaces averaging, the bottom held by W_bottom u = 0 (a condition fe's static solver
+// cannot impose): the expanded field u = T q of a unit load on top must satisfy the full
+// model's equilibrium K u = f_top + f_bottom, f_top fe's averaging load vector and f_bottom the
+// averaging load of the reaction (−F, −M − (c_top − c_bottom) × F about the bottom centroid),
+// and the constraints W_bottom u = 0, W_top u = q_top.
+TEST_F(Cantilever, AveragingStaticResponseSatisfiesFullEquilibrium)
+{
+  const auto b = make_basis(tria, groups, averaging, averaging);
+  auto      &fe_problem = b->fe_problem();
+  fe_problem.assemble_system();
+  const auto &K = fe_problem.get_stiffness_matrix();
+  const auto &nodes = b->interface_positions();
+  for (unsigned int j = 0; j < 6; ++j)
+    {
+      const Eigen::VectorXd q = b->unit_load_coordinates(1, j);
+      fe::LoadCase          load = unit_averaging_load("top_load", j);
+      fe::RemoteLoad        reaction;
+      reaction.surface  = "bottom_load";
+      reaction.coupling = fe::Coupling::averaging;
+      Eigen::Vector3d F = Eigen::Vector3d::Zero(), M = Eigen::Vector3d::Zero();
+      (j < 3 ? F : M)[j % 3] = 1.0;
+      const Eigen::Vector3d M_bottom = M + (nodes[1] - nodes[0]).cross(F);
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          reaction.force[d]  = -F[d];
+          reaction.moment[d] = -M_bottom[d];
+        }
+      load.remote_loads.push_back(reaction);
+      const Eigen::VectorXd f = to_eigen(fe_problem.assemble_load_vector(load));
+      const auto            u = b->expand(q);
+      dealii::TrilinosWrappers::MPI::Vector Ku(u);
+      K.vmult(Ku, u);
+      const Eigen::VectorXd u_e      = to_eigen(u);
+      const double          residual = (to_eigen(Ku) - f).norm() / f.norm();
+      std::cout << "averaging/averaging unit load " << j << ": equilibrium residual " << residual
+                << std::endl;
+      EXPECT_LT(residual, 1e-6) << "load " << j;
+      EXPECT_LT((b->averaging_matrix(0) * u_e).norm(), 1e-9 * q.segment<6>(6).norm());
+      EXPECT_LT((b->averaging_matrix(1) * u_e - q.segment<6>(6)).norm(), 1e-9 * q.segment<6>(6).norm());
+    }
+}
+
+// The free averaging superelement has six zero eigenvalues; rigid interface motion gives a
+// rigid field and zero stress.
+TEST_F(Cantilever, AveragingRigidBodyModesAndZeroStress)
+{
+  const auto            b = make_basis(tria, groups, averaging, averaging);
+  const Eigen::VectorXd lambda = reduction::free_eigenvalues(b->reduced_stiffness(), b->reduced_mass());
+  for (unsigned int j = 0; j < 6; ++j)
+    EXPECT_LT(std::abs(lambda[j]), 1e-8 * lambda[6]) << "eigenvalue " << j;
+  EXPECT_GT(lambda[6], 0);
+  const Eigen::MatrixXd R =
+    reduction::rigid_vectors(b->interface_positions(), Eigen::Vector3d(0.03, -0.01, 0.02), k_max);
+  const auto   data  = b->superelement();
+  const double scale = data.field_stress_modes.col(4).cwiseAbs().maxCoeff();
+  EXPECT_EQ(data.coupling, "averaging");
+  for (unsigned int r = 0; r < 6; ++r)
+    {
+      EXPECT_LT((data.field_stress_modes * R.col(r)).cwiseAbs().maxCoeff(), 1e-7 * scale);
+      EXPECT_LT((data.hotspot_stress_modes * R.col(r)).cwiseAbs().maxCoeff(), 1e-7 * scale);
+      EXPECT_LT((data.stiffness * R.col(r)).norm(), 1e-8 * data.stiffness.norm());
+    }
+}
+
+// Averaging imposes 6 constraints per surface where rigid imposes all of its DOFs: the
+// admissible fields form a larger space, so by the Courant–Fischer minimax principle every
+// frequency of the full model is lower, fixed–free, free–free and with both interfaces held
+// (the fixed-interface modes); the reduced frequencies converge to the averaging full model's
+// from above.
+TEST_F(Cantilever, AveragingIsMoreFlexibleThanRigidAndConvergesFromAbove)
+{
+  const auto  b   = make_basis(tria, groups, averaging, averaging);
+  const auto &avg = b->reference_frequencies();
+  const auto &rig = basis->reference_frequencies();
+  ASSERT_EQ(avg.full_fixed_free.size(), 6u);
+  ASSERT_EQ(avg.full_free.size(), 6u);
+  for (unsigned int j = 0; j < 6; ++j)
+    {
+      std::cout << "mode " << j + 1 << " fixed-free: averaging " << avg.full_fixed_free[j]
+                << " Hz (reduced " << avg.reduced_fixed_free[j] << "), rigid "
+                << rig.full_fixed_free[j] << " Hz; free-free: averaging " << avg.full_free[j]
+                << " Hz (reduced " << avg.reduced_free[j] << "), rigid " << rig.full_free[j]
+                << " Hz" << std::endl;
+      EXPECT_LT(avg.full_fixed_free[j], rig.full_fixed_free[j]) << "mode " << j;
+      EXPECT_LT(avg.full_free[j], rig.full_free[j] * (1 + 1e-9)) << "mode " << j;
+      EXPECT_GE(avg.reduced_fixed_free[j], avg.full_fixed_free[j] * (1 - 1e-9)) << "mode " << j;
+      EXPECT_GE(avg.reduced_free[j], avg.full_free[j] * (1 - 1e-9)) << "mode " << j;
+    }
+  // First fixed–free frequency at k = 8, as for the rigid basis (below 1e-4).
+  EXPECT_LT(avg.reduced_fixed_free[0] / avg.full_fixed_free[0] - 1, 1e-4);
+  EXPECT_LT(b->modal_frequencies_Hz()[0], basis->modal_frequencies_Hz()[0]);
 }

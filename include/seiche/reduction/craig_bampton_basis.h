@@ -2,17 +2,39 @@
 // validation.md §5), in the style of the deal.II tutorials: setup_system(), assemble(), then one
 // function per ingredient of the basis, and run() doing them in order.
 //
-// Each interface is a physical surface tied to one 6-DOF node at its centroid. With the rigid
-// (RBE2-like) coupling the surface moves as a rigid body with its node, so the 12 boundary DOFs
-// are those of the two nodes and every other FE DOF is interior. The basis is
+// Each interface is a physical surface tied to one 6-DOF node at its centroid, so the body has
+// 12 boundary DOFs q_b = (bottom u, θ; top u, θ). The basis is
 //
-//     u = T q,   T = [Ψ Φ],   q = (bottom u, θ; top u, θ; η_1 … η_k)
+//     u = T q,   T = [Ψ Φ],   q = (q_b; η_1 … η_k)
 //
-// Ψ (static constraint modes, Guyan): the field for a unit motion of one interface DOF with the
-// other eleven held, Ψ_i = −K_ii⁻¹ K_ib R_b (R_b the unit rigid motion of the surface);
-// Φ: the first k fixed-interface normal modes of (K_ii, M_ii), mass-normalised. Then
-// K̂ = Tᵀ K T = diag(K_bb + K_bi Ψ, Ω²) and M̂ = Tᵀ M T. The static response to interface loads
-// is exact for any k; natural frequencies under other boundary conditions converge from above.
+// Ψ (static constraint modes, Guyan): the field of least strain energy for a unit value of one
+// interface DOF with the other eleven held; Φ: the first k fixed-interface normal modes of
+// (K, M) with all 12 interface DOFs held, mass-normalised. Then K̂ = Tᵀ K T = diag(K̂_bb, Ω²) and
+// M̂ = Tᵀ M T. The static response to interface loads is exact for any k; natural frequencies
+// under other boundary conditions converge from above.
+//
+// Two couplings, per interface:
+//  - rigid (RBE2-like): the surface moves as a rigid body with its node, u_s = R_s q_s. Its DOFs
+//    are boundary DOFs; Ψ_j = R_j on the surface and −K_ii⁻¹ K_ib R_j inside;
+//  - averaging (RBE3-like): the node's motion is the weighted average of the surface's,
+//    q_s = W_s u: translation the area mean (1/A) ∫ u dA, rotation the least-squares rotation
+//    about the centroid c, θ = J⁻¹ ∫ r × u dA, r = x − c, J = ∫ (|r|² I − r rᵀ) dA (W_s R_s = I).
+//    The surface is otherwise free: its DOFs stay interior and q_s enters as 6 linear
+//    constraints. Ψ_j minimises ½ uᵀ K u subject to W u = e_j, i.e. solves the saddle-point
+//    system [K_ii Wᵀ; W 0] [u; μ] = [0; e_j] (μ the constraint forces; the force distribution
+//    Wᵀ μ is the statically equivalent traction fe applies for an averaging remote load, so
+//    the two agree exactly); Φ are the eigenmodes of (K_ii, M_ii) on W u = 0, not with the
+//    surface clamped. W is the RBE3 element's interpolation (MSC Nastran Quick Reference
+//    Guide, RBE3, equal weights per unit area); the modes are the Craig–Bampton modes of the
+//    model with the interface DOFs defined by linear multipoint constraints, imposed with
+//    Lagrange multipliers (Craig & Kurdila, Fundamentals of Structural Dynamics, 2nd ed. 2006,
+//    component-mode synthesis). Both saddle-point systems are solved through the one
+//    factorisation of K_ii − σ M_ii with the 6 or 12 constraints as a bordered system
+//    (BorderedModel, shift_invert_eigensolver.h).
+//
+// One factorisation of the interior block K_ii − σ M_ii serves Ψ, Φ and the full-model
+// references (fixed–free and free–free, the rigid nodes as extension DOFs, held averaging
+// interfaces as constraints).
 //
 // Stress modes σ_j = σ(T e_j) are linear in q, so the stress at any instant is Σ q_j σ_j and
 // von Mises is taken of that sum, never summed itself. They are kept at the mesh vertices
@@ -20,9 +42,6 @@
 // spots: the highest-stressed cell vertices under each of the 12 unit interface loads (unit
 // force or moment on one interface, the other held), outside the load-introduction zones of
 // the couplings, whose stress is singular.
-//
-// Only the rigid coupling is implemented; the averaging (RBE3-like) coupling, which leaves the
-// surface free and needs the interface node tied through weighted-average constraints, is not.
 #pragma once
 
 #include <seiche/fe/elasticity_problem.h>
@@ -32,6 +51,8 @@
 #include <Eigen/Dense>
 
 #include <array>
+#include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -44,7 +65,8 @@ namespace seiche::reduction
   {
     std::string  bottom_interface = "bottom_load";
     std::string  top_interface    = "top_load";
-    fe::Coupling coupling         = fe::Coupling::rigid;
+    /// Coupling of the bottom and of the top interface.
+    std::array<fe::Coupling, 2> couplings = {{fe::Coupling::rigid, fe::Coupling::rigid}};
     /// k, the number of fixed-interface normal modes.
     unsigned int n_modes = 20;
     /// Shift of the shift-invert eigensolves, σ = −(2π f_shift)²: slightly negative, so that
@@ -52,8 +74,12 @@ namespace seiche::reduction
     double shift_frequency_Hz = 10;
     /// Hot spots kept per unit interface load (12 loads; duplicates are merged).
     unsigned int hotspots_per_load = 2;
-    /// Flexible frequencies of the full-model references (0: references not computed).
+    /// Flexible frequencies of the fixed–free and free–free references (reduced, and full
+    /// when full_model_references is set).
     unsigned int n_reference_frequencies = 10;
+    /// Solve the full FE model's fixed–free and free–free eigenproblems (two more Lanczos
+    /// runs on the interior factorisation) for the comparison with the reduced model.
+    bool full_model_references = true;
 
     /// Throws std::invalid_argument naming the offending parameter.
     void check() const;
@@ -74,7 +100,8 @@ namespace seiche::reduction
     std::vector<double> full_fixed_free, reduced_fixed_free; ///< bottom held, top free
     std::vector<double> full_free, reduced_free;             ///< nothing held, rigid modes dropped
     /// Peak von Mises (Pa, outside the load-introduction zones) of the first three
-    /// mass-normalised fixed–free modes: full model, and the reduced mode recovered through T.
+    /// mass-normalised fixed–free modes: full model (with the full-model references only), and
+    /// the reduced mode recovered through T.
     std::vector<double> full_fixed_free_peak_stress, reduced_fixed_free_peak_stress;
   };
 
@@ -87,8 +114,9 @@ namespace seiche::reduction
                       const fe::ElasticityProblem<3>::Settings &fe_settings,
                       const CraigBamptonParameters           &parameters);
 
-    /// DoFs, the rigid couplings of both interfaces, interior/boundary split. Throws when an
-    /// interface surface is missing or k is not below the number of interior DOFs.
+    /// DoFs, the couplings of both interfaces, interior/boundary split, the averaging
+    /// constraints. Throws when an interface surface is missing or k is not below the number of
+    /// interior DOFs.
     void setup_system();
     /// K and M of the full model (plain, no constraints), copied into Eigen for the reduction.
     void assemble();
@@ -97,7 +125,7 @@ namespace seiche::reduction
     /// K̂, M̂, the floating-frame invariants and the orthonormalised variant.
     void compute_reduced_matrices();
     void compute_stress_modes();
-    /// Full-model and reduced natural frequencies, fixed–free and free–free.
+    /// Reduced (and, when asked, full-model) natural frequencies, fixed–free and free–free.
     void compute_reference_frequencies();
     /// All of the above in order.
     void run();
@@ -127,8 +155,17 @@ namespace seiche::reduction
     Eigen::VectorXd unit_load_coordinates(unsigned int s, unsigned int component) const;
     fe::ElasticityProblem<3>       &fe_problem() { return *elasticity; }
     const std::map<std::string, double> &phase_wall_times() const { return wall_times; }
+    /// Process CPU time (all threads) of each phase.
+    const std::map<std::string, double> &phase_cpu_times() const { return cpu_times; }
+
+    /// The averaging coupling's W_s (6 × all FE DOFs; zero for a rigid interface).
+    const Eigen::MatrixXd &averaging_matrix(unsigned int s) const { return averaging[s]; }
 
   private:
+    bool is_rigid(unsigned int s) const { return parameters.couplings[s] == fe::Coupling::rigid; }
+    /// W_s for every averaging interface in `surfaces_`, on the interior DOFs (6 rows each).
+    Eigen::MatrixXd interior_constraints(const std::vector<unsigned int> &surfaces_) const;
+    void            compute_averaging_matrices();
     /// Pᵀ A P for the model whose surfaces in `masters` move rigidly with their nodes and
     /// whose other interface surfaces are held: P maps (interior DOFs, 6 per master) to all
     /// DOFs. With no masters this is the interior block A_ii.
@@ -159,6 +196,7 @@ namespace seiche::reduction
     SparseMatrix K, M;   ///< full model, all DOFs
     SparseMatrix K_ii, M_ii;
     std::unique_ptr<ShiftInvertEigensolver> interior_solver;
+    std::array<Eigen::MatrixXd, 2>          averaging; ///< W_s on all FE DOFs
 
     Eigen::MatrixXd basis;          ///< T, n_dofs × (12 + k)
     Eigen::VectorXd frequencies_Hz; ///< fixed-interface modes
@@ -178,6 +216,13 @@ namespace seiche::reduction
     Eigen::MatrixXd             vertex_displacement_modes, vertex_stress_modes;
 
     ReferenceFrequencies          references;
-    std::map<std::string, double> wall_times;
+    /// Wall and process CPU time (all threads) since construction.
+    struct Stopwatch
+    {
+      std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+      std::clock_t                          cpu  = std::clock();
+    };
+    std::map<std::string, double> wall_times, cpu_times;
+    void record(const std::string &phase, const Stopwatch &start);
   };
 } // namespace seiche::reduction

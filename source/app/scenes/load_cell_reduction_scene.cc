@@ -15,6 +15,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <sstream>
 #include <unistd.h>
@@ -74,16 +76,22 @@ namespace seiche::app
       prm.declare_entry("Top interface", "top_load", Anything(),
                         "Physical surface of the top interface (bolted to the jig).");
       prm.declare_entry("Coupling", "rigid", Selection("rigid|averaging"),
-                        "How each surface is tied to its 6-DOF node: rigid (RBE2-like); "
-                        "averaging (RBE3-like) is not implemented yet.");
+                        "How each surface is tied to its 6-DOF node: rigid (RBE2-like, the "
+                        "surface moves rigidly with it) or averaging (RBE3-like, the node "
+                        "moves with the surface's mean translation and least-squares rotation; "
+                        "the surface is otherwise free).");
       prm.declare_entry("Number of modes", "20", Integer(0), "k fixed-interface normal modes.");
       prm.declare_entry("Shift frequency", "10", Double(0),
                         "f (Hz) of the shift-invert shift σ = −(2π f)².");
       prm.declare_entry("Hot spots per load", "2", Integer(1),
                         "Highest-stressed cell vertices kept per unit interface load (12 loads).");
       prm.declare_entry("Reference frequencies", "10", Integer(0),
-                        "Flexible frequencies of the full-model references (fixed–free, "
-                        "free–free) in summary.json; 0 skips them.");
+                        "Flexible frequencies of the fixed–free and free–free references in "
+                        "summary.json (reduced model, and full model when asked); 0 skips them.");
+      prm.declare_entry("Full-model references", "true", Bool(),
+                        "Also solve the full FE model's fixed–free and free–free eigenproblems "
+                        "(the converged reference of the reduced frequencies; two more Lanczos "
+                        "runs on the interior factorisation).");
       prm.declare_entry("Superelement file", "superelement.h5", Anything(),
                         "File name of the superelement in the output directory; reused when "
                         "its input hash matches.");
@@ -127,12 +135,14 @@ namespace seiche::app
       prm.enter_subsection("Craig-Bampton");
       cb.bottom_interface        = trim(prm.get("Bottom interface"));
       cb.top_interface           = trim(prm.get("Top interface"));
-      cb.coupling                = prm.get("Coupling") == "rigid" ? fe::Coupling::rigid
-                                                                  : fe::Coupling::averaging;
+      const fe::Coupling coupling = prm.get("Coupling") == "rigid" ? fe::Coupling::rigid
+                                                                   : fe::Coupling::averaging;
+      cb.couplings               = {{coupling, coupling}};
       cb.n_modes                 = prm.get_integer("Number of modes");
       cb.shift_frequency_Hz      = prm.get_double("Shift frequency");
       cb.hotspots_per_load       = prm.get_integer("Hot spots per load");
       cb.n_reference_frequencies = prm.get_integer("Reference frequencies");
+      cb.full_model_references   = prm.get_bool("Full-model references");
       superelement_name          = trim(prm.get("Superelement file"));
       write_vtu                  = prm.get_bool("Write VTU");
       prm.leave_subsection();
@@ -178,7 +188,8 @@ namespace seiche::app
 
     void LoadCellReductionScene::run(const RunContext &context)
     {
-      const auto start = std::chrono::steady_clock::now();
+      const auto         start     = std::chrono::steady_clock::now();
+      const std::clock_t cpu_start = std::clock();
       std::filesystem::path msh = mesh_file;
       fe::PhysicalGroups    groups;
       auto                  params = geometry_parameters;
@@ -206,29 +217,40 @@ namespace seiche::app
       inputs.add("material/density", material.density);
       inputs.add("cb/bottom_interface", cb.bottom_interface);
       inputs.add("cb/top_interface", cb.top_interface);
-      inputs.add("cb/coupling", "rigid");
+      inputs.add("cb/coupling", cb.couplings[0] == fe::Coupling::rigid ? "rigid" : "averaging");
       inputs.add("cb/n_modes", cb.n_modes);
       inputs.add("cb/shift_frequency_Hz", cb.shift_frequency_Hz);
       inputs.add("cb/hotspots_per_load", cb.hotspots_per_load);
       inputs.add("cb/n_reference_frequencies", cb.n_reference_frequencies);
+      inputs.add("cb/full_model_references", cb.full_model_references ? "true" : "false");
 
       const auto path = context.output_directory / superelement_name;
-      std::map<std::string, double> phases;
+      std::map<std::string, double> phases, cpu_phases;
       unsigned int                  n_dofs = 0;
+      double                        build_time = 0;
+      const auto before_build = std::chrono::steady_clock::now();
       const auto cached = reduction::load_or_build_superelement(path, inputs, [&] {
+        const auto t_build = std::chrono::steady_clock::now();
         reduction::CraigBamptonBasis basis(triangulation, groups, material, fe_settings, cb);
         std::cout << "  building the Craig-Bampton basis (k = " << cb.n_modes << ")" << std::endl;
         basis.run();
-        phases = basis.phase_wall_times();
-        n_dofs = basis.get_n_dofs();
+        phases     = basis.phase_wall_times();
+        cpu_phases = basis.phase_cpu_times();
+        n_dofs     = basis.get_n_dofs();
         if (write_vtu)
           {
             const auto t = std::chrono::steady_clock::now();
             basis.output_results(context.output_directory / "basis.vtu");
             phases["vtu"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
           }
-        return basis.superelement();
+        auto data  = basis.superelement();
+        build_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
+        return data;
       });
+      if (!cached.reused)
+        phases["hdf5 write"] =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - before_build).count() -
+          build_time;
       const io::SuperelementData &se = cached.data;
       std::cout << "  superelement " << (cached.reused ? "reused from " : "written to ")
                 << path.string() << std::endl;
@@ -255,8 +277,11 @@ namespace seiche::app
       summary["frequencies_reduced_fixed_free_Hz"] = reduced_fixed_free;
       summary["frequencies_full_free_Hz"]          = full_free;
       summary["frequencies_reduced_free_Hz"]       = reduced_free;
-      summary["max_relative_error_first_6_fixed_free"] = max_error(reduced_fixed_free, full_fixed_free, 6);
-      summary["max_relative_error_first_6_free"]       = max_error(reduced_free, full_free, 6);
+      // Without the full-model references (Full-model references = false) there is no error.
+      summary["max_relative_error_first_6_fixed_free"] =
+        full_fixed_free.empty() ? nlohmann::json() : nlohmann::json(max_error(reduced_fixed_free, full_fixed_free, 6));
+      summary["max_relative_error_first_6_free"] =
+        full_free.empty() ? nlohmann::json() : nlohmann::json(max_error(reduced_free, full_free, 6));
       summary["fixed_interface_frequencies_Hz"]    = to_list(se.modal_frequencies_Hz);
       summary["mass_kg"]                           = se.total_mass;
       summary["center_of_mass_m"]                  = to_list(se.center_of_mass);
@@ -268,8 +293,13 @@ namespace seiche::app
         {
           summary["n_dofs"]              = n_dofs;
           summary["phase_wall_times_s"]  = phases;
+          summary["phase_cpu_times_s"]   = cpu_phases;
         }
       summary["wall_time_s"] = wall;
+      summary["cpu_time_s"]  = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+      double load[3]         = {0, 0, 0};
+      if (getloadavg(load, 3) == 3)
+        summary["load_average_1_5_15_min"] = std::vector<double>(load, load + 3);
       io::write_json(context.output_directory / "summary.json", summary);
 
       std::ostringstream report;
@@ -277,7 +307,8 @@ namespace seiche::app
              << "- Mesh: " << mesh_file.filename().string() << ", mesh size " << mesh_size
              << " m, degree " << fe_settings.degree << "\n"
              << "- Interfaces: '" << cb.bottom_interface << "' (bottom), '" << cb.top_interface
-             << "' (top), rigid coupling to their centroids; k = " << se.n_modes() << " modes\n"
+             << "' (top), " << se.coupling << " coupling to their centroids; k = " << se.n_modes()
+             << " modes\n"
              << "- Superelement: " << path.filename().string()
              << (cached.reused ? " (reused, inputs unchanged)" : " (built)") << ", input hash "
              << se.input_hash << "\n"
@@ -293,7 +324,9 @@ namespace seiche::app
           report << "| " << j + 1 << " | " << cell(full_fixed_free) << " | " << cell(reduced_fixed_free)
                  << " | " << cell(full_free) << " | " << cell(reduced_free) << " |\n";
         }
-      report << "\nWall time " << wall << " s.\n";
+      report << "\nWall time " << wall << " s, CPU time "
+             << double(std::clock() - cpu_start) / CLOCKS_PER_SEC << " s (load average " << load[0]
+             << ").\n";
       io::write_file_atomically(context.output_directory / "report.md", report.str());
       std::cout << "  first fixed-free frequency: full " << (full_fixed_free.empty() ? 0.0 : full_fixed_free[0])
                 << " Hz, reduced " << (reduced_fixed_free.empty() ? 0.0 : reduced_fixed_free[0])
