@@ -328,8 +328,10 @@ namespace seiche::app
              << double(std::clock() - cpu_start) / CLOCKS_PER_SEC << " s (load average " << load[0]
              << ").\n";
       io::write_file_atomically(context.output_directory / "report.md", report.str());
-      std::cout << "  first fixed-free frequency: full " << (full_fixed_free.empty() ? 0.0 : full_fixed_free[0])
-                << " Hz, reduced " << (reduced_fixed_free.empty() ? 0.0 : reduced_fixed_free[0])
+      std::cout << "  first fixed-free frequency: full "
+                << (full_fixed_free.empty() ? std::string("not computed")
+                                            : (std::ostringstream() << full_fixed_free[0] << " Hz").str())
+                << ", reduced " << (reduced_fixed_free.empty() ? 0.0 : reduced_fixed_free[0])
                 << " Hz; wall time " << wall << " s" << std::endl;
     }
   } // namespace
