@@ -1,15 +1,22 @@
-// Throughput of the WCSPH step in particle-steps per second (n_particles × n_steps / time,
-// a symplectic step counted once) and neighbour interactions per second, for the 2-D dam
-// break and the 3-D sloshing tank at two resolutions, on 1 and 2 threads.
-//   sph_throughput [output.csv] [steps]
-#include <seiche/io/csv_writer.h>
+// Throughput of the WCSPH step in particle-steps per second (n_particles × n_steps / time in
+// the time loop, fluid and wall particles counted, a symplectic step counted once, as in the
+// summary.json contract) and neighbour interactions per second (ordered particle–neighbour
+// pairs within the support, summed over both force evaluations of a step), for the 2-D dam
+// break (Martin and Moyce column a = 57.15 mm, tank 6a × 2a) and the 3-D sloshing tank at 75 %
+// fill, each at two resolutions, on 1 … max threads, and the scaling of the cost with the
+// particle count (2-D dam break, one thread). Wall-clock and CPU time are both written, with the
+// 1-minute load average at the start of each measurement: on a shared machine the CPU-time rate
+// is the figure that does not depend on the load.
+//   sph_throughput [output.csv] [steps] [max threads] [all|dambreak|tank|scaling]
 #include <seiche/sph/tank_particles.h>
 #include <seiche/sph/weakly_compressible_sph.h>
 
 #include <omp.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -32,16 +39,44 @@ namespace
     return sph;
   }
 
+  /// The dam break of the benchmark with a/Δx particles across the column.
+  std::unique_ptr<WeaklyCompressibleSPH<2>> make_dam_break(const double per_side)
+  {
+    const double    a = 0.05715;
+    FluidParameters prm;
+    prm.particle_spacing = a / per_side;
+    prm.speed_of_sound   = 10. * std::sqrt(9.81 * a);
+    RectangularTank tank;
+    tank.length = 6. * a;
+    tank.height = 2. * a;
+    return make<2>(prm, tank, [&](const Eigen::Vector2d &p) {
+      return p[0] < -3. * a + a && p[1] < a;
+    });
+  }
+
+  std::unique_ptr<WeaklyCompressibleSPH<3>> make_sloshing_tank(const double dx)
+  {
+    FluidParameters prm;
+    prm.particle_spacing = dx;
+    prm.speed_of_sound   = 10. * std::sqrt(9.81 * 0.40125);
+    RectangularTank tank;
+    return make<3>(prm, tank, [](const Eigen::Vector3d &p) { return p[2] < 0.40125; });
+  }
+
   template <int dim>
-  void measure(const std::string &name, WeaklyCompressibleSPH<dim> &sph, const int steps,
-               const int threads, seiche::io::CsvWriter &csv)
+  void measure(const std::string &scene, const double resolution,
+               WeaklyCompressibleSPH<dim> &sph, const int steps, const int threads,
+               std::ofstream &csv)
   {
     omp_set_num_threads(threads);
-    for (int k = 0; k < 20; ++k)
+    for (int k = 0; k < 10; ++k)
       sph.step();
-    std::uint64_t interactions = 0;
-    const auto    start        = std::chrono::steady_clock::now();
-    const std::clock_t cpu_start = std::clock();
+    double load[1] = {0.};
+    if (getloadavg(load, 1) < 1)
+      load[0] = -1.;
+    std::uint64_t      interactions = 0;
+    const auto         start        = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start    = std::clock();
     for (int k = 0; k < steps; ++k)
       {
         sph.step();
@@ -50,52 +85,53 @@ namespace
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-    const double rate = double(sph.n_particles()) * steps / seconds;
-    csv.add_row({double(dim), double(sph.n_particles()), double(sph.n_fluid_particles()),
-                 double(threads), double(steps), seconds, cpu_seconds, rate,
-                 interactions / seconds});
-    std::cout << name << ": " << sph.n_particles() << " particles (" << sph.n_fluid_particles()
-              << " fluid), " << threads << " thread(s): " << rate / 1e6
-              << " M particle-steps/s, " << interactions / seconds / 1e6
-              << " M interactions/s (CPU time " << cpu_seconds << " s of " << seconds
-              << " s wall)" << std::endl;
+    const double particle_steps = double(sph.n_particles()) * steps;
+    csv << scene << ',' << resolution << ',' << dim << ',' << sph.n_particles() << ','
+        << sph.n_fluid_particles() << ',' << threads << ',' << steps << ',' << seconds << ','
+        << cpu_seconds << ',' << particle_steps / seconds << ',' << interactions / seconds << ','
+        << particle_steps / cpu_seconds << ',' << load[0] << std::endl;
+    std::cout << scene << " " << resolution << ": " << sph.n_particles() << " particles ("
+              << sph.n_fluid_particles() << " fluid), " << threads
+              << " thread(s): " << particle_steps / seconds / 1e6 << " M particle-steps/s, "
+              << interactions / seconds / 1e6 << " M interactions/s; "
+              << particle_steps / cpu_seconds / 1e6 << " M per CPU second (CPU " << cpu_seconds
+              << " s of " << seconds << " s wall, load " << load[0] << ")" << std::endl;
   }
 } // namespace
 
 int main(int argc, char **argv)
 {
-  const std::string out   = argc > 1 ? argv[1] : "sph_throughput.csv";
-  const int         steps = argc > 2 ? std::stoi(argv[2]) : 200;
+  const std::string out         = argc > 1 ? argv[1] : "sph_throughput.csv";
+  const int         steps       = argc > 2 ? std::stoi(argv[2]) : 200;
   const int         max_threads = argc > 3 ? std::stoi(argv[3]) : 2;
-  seiche::io::CsvWriter csv(out, {"dim", "n_particles", "n_fluid_particles", "threads", "steps",
-                                  "seconds", "cpu_seconds", "particle_steps_per_s", "interactions_per_s"});
-  const double a = 0.05715;
-  for (const double per_side : {100., 141.})
+  const std::string which       = argc > 4 ? argv[4] : "all";
+  if (steps < 1 || max_threads < 1 ||
+      (which != "all" && which != "dambreak" && which != "tank" && which != "scaling"))
     {
-      FluidParameters prm;
-      prm.particle_spacing = a / per_side;
-      prm.speed_of_sound   = 10. * std::sqrt(9.81 * a);
-      RectangularTank tank;
-      tank.length = 6. * a;
-      tank.height = 2. * a;
-      for (int threads = 1; threads <= max_threads; ++threads)
-        {
-          auto sph = make<2>(prm, tank, [&](const Eigen::Vector2d &p) {
-            return p[0] < -3. * a + a && p[1] < a;
-          });
-          measure("dam break 2-D a/dx=" + std::to_string(int(per_side)), *sph, steps, threads, csv);
-        }
+      std::cerr << "usage: sph_throughput [output.csv] [steps >= 1] [max threads >= 1] "
+                   "[all|dambreak|tank|scaling]\n";
+      return 1;
     }
-  for (const double dx : {0.012, 0.008})
+  // resolution: a/Δx for the dam break, Δx (m) for the tank.
+  std::ofstream csv(out);
+  if (!csv)
     {
-      FluidParameters prm;
-      prm.particle_spacing = dx;
-      prm.speed_of_sound   = 10. * std::sqrt(9.81 * 0.40125);
-      RectangularTank tank;
-      for (int threads = 1; threads <= max_threads; ++threads)
-        {
-          auto sph = make<3>(prm, tank, [](const Eigen::Vector3d &p) { return p[2] < 0.40125; });
-          measure("sloshing tank 3-D dx=" + std::to_string(dx), *sph, steps / 4, threads, csv);
-        }
+      std::cerr << "sph_throughput: cannot write " << out << "\n";
+      return 1;
     }
+  csv << "scene,resolution,dim,n_particles,n_fluid_particles,threads,steps,seconds,cpu_seconds,"
+         "particle_steps_per_s,interactions_per_s,particle_steps_per_cpu_s,load_average\n";
+  if (which == "all" || which == "dambreak")
+    for (const double per_side : {100., 141.})
+      for (int threads = 1; threads <= max_threads; ++threads)
+        measure("dam_break_2d", per_side, *make_dam_break(per_side), steps, threads, csv);
+  if (which == "all" || which == "tank")
+    for (const double dx : {0.012, 0.008})
+      for (int threads = 1; threads <= max_threads; ++threads)
+        measure("sloshing_tank_3d", dx, *make_sloshing_tank(dx), std::max(1, steps / 4),
+                threads, csv);
+  if (which == "all" || which == "scaling")
+    for (const double per_side : {50., 71., 100., 141., 200., 283.})
+      measure("dam_break_2d_scaling", per_side, *make_dam_break(per_side),
+              std::max(1, int(steps * 141. / per_side)), 1, csv);
 }
