@@ -19,6 +19,37 @@ namespace seiche::sph
       return s.str();
     }
 
+    constexpr std::size_t simd_width = 16;
+
+    /// The sum (or maximum) of the 16 lanes of a, by halving: four vector operations, not a
+    /// chain of scalar ones.
+    template <class Real, class Op>
+    inline Real reduce_lanes(Real *a, const Op &op)
+    {
+      static_assert(simd_width == 16);
+#pragma omp simd
+      for (std::size_t l = 0; l < 8; ++l)
+        a[l] = op(a[l], a[l + 8]);
+#pragma omp simd
+      for (std::size_t l = 0; l < 4; ++l)
+        a[l] = op(a[l], a[l + 4]);
+      a[0] = op(a[0], a[2]);
+      a[1] = op(a[1], a[3]);
+      return op(a[0], a[1]);
+    }
+
+    template <class Real>
+    inline Real sum_lanes(Real *a)
+    {
+      return reduce_lanes(a, [](const Real x, const Real y) { return x + y; });
+    }
+
+    template <class Real>
+    inline Real max_lanes(Real *a)
+    {
+      return reduce_lanes(a, [](const Real x, const Real y) { return std::max(x, y); });
+    }
+
     template <class T>
     void permute(std::vector<T> &v, const std::vector<std::uint32_t> &order, std::vector<T> &tmp)
     {
@@ -202,24 +233,54 @@ namespace seiche::sph
         acc[d].resize(n);
       }
     frho.resize(n);
+    finv_rho.resize(n);
     fpress.resize(n);
     fsound.resize(n);
     ffluid.resize(n);
     drho.resize(n);
     visc_rate.resize(n);
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
-    for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < dim; ++d)
       {
-        for (int d = 0; d < dim; ++d)
+        const double *x = pos[d].data(), *v = vel[d].data(), lower = domain_lower[d];
+        PairReal        *fx = fpos[d].data(), *fv = fvel[d].data();
+#pragma omp parallel for simd schedule(static) if (n >= parallel_threshold)
+        for (std::size_t i = 0; i < n; ++i)
           {
-            fpos[d][i] = float(pos[d][i] - domain_lower[d]);
-            fvel[d][i] = float(vel[d][i]);
+            fx[i] = PairReal(x[i] - lower);
+            fv[i] = PairReal(v[i]);
           }
-        frho[i]   = float(rho[i]);
-        fpress[i] = float(eos.pressure(rho[i]));
-        fsound[i] = float(eos.sound_speed(rho[i]));
-        ffluid[i] = body_of[i] < 0 ? 1.f : 0.f;
       }
+    // Tait (eq. 7) without pow for an integer γ < 16 (γ = 7 is the rule): with x = ρ/ρ0,
+    // p = B (x^γ − 1) and c = c0 x^((γ−1)/2) = c0 √(x^γ / x); x^γ by squaring, four fixed steps.
+    const double rho_ref = prm.reference_density, b = eos.b, c0 = prm.speed_of_sound;
+    const int    gamma_int     = int(std::lround(prm.gamma));
+    const bool   integer_gamma = double(gamma_int) == prm.gamma && gamma_int >= 1 && gamma_int < 16;
+    const double *r = rho.data();
+    const auto    mirror = [&](const auto &power_gamma) {
+#pragma omp parallel for simd schedule(static) if (n >= parallel_threshold)
+      for (std::size_t i = 0; i < n; ++i)
+        {
+          const double x       = r[i] / rho_ref;
+          const double x_gamma = power_gamma(x);
+          frho[i]              = PairReal(r[i]);
+          finv_rho[i]          = PairReal(1. / r[i]);
+          fpress[i]            = PairReal(b * (x_gamma - 1.));
+          fsound[i]            = PairReal(c0 * std::sqrt(x_gamma / x));
+          ffluid[i]            = body_of[i] < 0 ? PairReal(1) : PairReal(0);
+        }
+    };
+    if (integer_gamma)
+      mirror([gamma_int](const double x) {
+        double x_gamma = 1., power = x;
+        for (int bit = 0; bit < 4; ++bit)
+          {
+            x_gamma *= (gamma_int >> bit) & 1 ? power : 1.;
+            power *= power;
+          }
+        return x_gamma;
+      });
+    else
+      mirror([gamma = prm.gamma](const double x) { return std::pow(x, gamma); });
     if (prm.kernel == KernelType::wendland)
       compute_rates_with(WendlandKernel<dim>(h));
     else
@@ -235,49 +296,55 @@ namespace seiche::sph
   template <class Kernel>
   void WeaklyCompressibleSPH<dim>::compute_rates_with(const Kernel &kernel)
   {
+    using Real                 = PairReal;
     const std::size_t n        = rho.size();
-    const float       support2 = float(4. * h * h);
-    const float       self_r2  = float(1e-12 * h * h);
-    const float       eta2     = float(0.01 * h * h);
-    const float       inv_h    = float(1. / h);
-    const float       hf       = float(h);
-    const float       alpha    = float(prm.alpha);
-    const float c0 = float(prm.speed_of_sound);
+    const Real       support2 = Real(4. * h * h);
+    const Real       self_r2  = Real(1e-12 * h * h);
+    const Real       eta2     = Real(0.01 * h * h);
+    const Real       inv_h    = Real(1. / h);
+    const Real       hf       = Real(h);
+    const Real       alpha    = Real(prm.alpha);
+    const Real c0 = Real(prm.speed_of_sound);
     // Diffusion term −2δh c (m_j/ρ_j) ψ_ij (r_ij·∇W)/(r² + η²), ψ_ij = ρ_j − ρ_i (Molteni,
     // c = c̄_ij) or ψ_ij = ρ_j − ρ_i − ρ^H_ji (Fourtakas, c = c0), with the hydrostatic
     // difference linearised, ρ^H_ji = −ρ0 g·r_ij / c0² (its error is O((ρ0 g 2h / B)²)).
-    const float diffusion = prm.density_diffusion == DensityDiffusion::none ?
-                              0.f :
-                              float(-2. * prm.delta * h);
-    const float use_mean_sound =
-      prm.density_diffusion == DensityDiffusion::molteni ? 1.f : 0.f;
-    std::array<float, 3> hydro{0.f, 0.f, 0.f};
+    const Real diffusion = prm.density_diffusion == DensityDiffusion::none ?
+                              Real(0) :
+                              Real(-2. * prm.delta * h);
+    const Real use_mean_sound =
+      prm.density_diffusion == DensityDiffusion::molteni ? Real(1) : Real(0);
+    std::array<Real, 3> hydro{Real(0), Real(0), Real(0)};
     if (prm.density_diffusion == DensityDiffusion::fourtakas)
       {
         const Point g = from_3d<dim>(prm.gravity);
         for (int d = 0; d < dim; ++d)
           hydro[d] =
-            float(-prm.reference_density * g[d] / (prm.speed_of_sound * prm.speed_of_sound));
+            Real(-prm.reference_density * g[d] / (prm.speed_of_sound * prm.speed_of_sound));
       }
 
     // Per cell: the candidates of its neighbour block are gathered once into a buffer padded
     // to a multiple of the SIMD width (padding far away, so it never interacts), then every
     // particle of the cell runs one branch-free loop over the whole buffer.
-    constexpr std::size_t width = 16;
-    constexpr float       far   = 1e6f;
+    constexpr std::size_t width = simd_width;
+    constexpr Real       far   = Real(1e6);
+    // Rows of the neighbour block: (2k+1)^(dim−1), k ≤ 2 cells per support.
+    constexpr std::size_t max_ranges = dim == 2 ? 5 : 25;
     std::uint64_t         count = 0;
 #pragma omp parallel if (n >= parallel_threshold) reduction(+ : count)
     {
-      std::array<std::vector<float>, 12> buffer;
-      float *B[12];
+      std::array<std::vector<Real>, 12> buffer;
+      Real *B[12];
 #pragma omp for schedule(dynamic, 16)
       for (std::size_t cell = 0; cell < cells.n_total_cells(); ++cell)
         {
           const std::uint32_t first = cells.cell_begin(cell), last = cells.cell_end(cell);
           if (first == last)
             continue;
-          std::size_t len = 0;
+          // The block's contiguous index ranges, then each array copied range by range.
+          std::array<std::pair<std::uint32_t, std::uint32_t>, max_ranges> ranges;
+          std::size_t n_ranges = 0, len = 0;
           cells.for_each_neighbour_range(cell, [&](const std::uint32_t b, const std::uint32_t e) {
+            ranges[n_ranges++] = {b, e};
             len += e - b;
           });
           const std::size_t padded = (len + width - 1) / width * width;
@@ -286,90 +353,112 @@ namespace seiche::sph
               v.resize(padded);
           for (int k = 0; k < 12; ++k)
             B[k] = buffer[k].data();
-          std::size_t fill = 0, fluid_candidates = 0;
-          cells.for_each_neighbour_range(cell, [&](const std::uint32_t b, const std::uint32_t e) {
-            for (std::uint32_t j = b; j < e; ++j, ++fill)
+          const auto gather = [&](const auto *source, Real *target, const Real pad) {
+            std::size_t fill = 0;
+            for (std::size_t r = 0; r < n_ranges; ++r)
               {
-                for (int d = 0; d < dim; ++d)
-                  {
-                    B[d][fill]     = fpos[d][j];
-                    B[3 + d][fill] = fvel[d][j];
-                  }
-                B[6][fill]  = frho[j];
-                B[7][fill]  = fpress[j];
-                B[8][fill]  = fsound[j];
-                B[9][fill]  = m[j];
-                B[10][fill] = ffluid[j];
-                B[11][fill] = 1.f / frho[j];
-                fluid_candidates += body_of[j] < 0;
+                // Short ranges (a few dozen floats): an inline loop, not a call to memmove.
+                const auto       *from = source + ranges[r].first;
+                const std::size_t size = ranges[r].second - ranges[r].first;
+#pragma omp simd
+                for (std::size_t k = 0; k < size; ++k)
+                  target[fill + k] = from[k];
+                fill += size;
               }
-          });
-          for (; fill < padded; ++fill)
+#pragma omp simd
+            for (std::size_t k = fill; k < padded; ++k)
+              target[k] = pad;
+          };
+          for (int d = 0; d < dim; ++d)
             {
-              for (int d = 0; d < 3; ++d)
-                {
-                  B[d][fill]     = far;
-                  B[3 + d][fill] = 0.f;
-                }
-              B[6][fill] = B[11][fill] = 1.f;
-              B[7][fill] = B[8][fill] = B[9][fill] = B[10][fill] = 0.f;
+              gather(fpos[d].data(), B[d], far);
+              gather(fvel[d].data(), B[3 + d], Real(0));
             }
-          const float *X0 = B[0], *X1 = B[1], *X2 = B[2], *V0 = B[3], *V1 = B[4], *V2 = B[5],
+          gather(frho.data(), B[6], Real(1));
+          gather(fpress.data(), B[7], Real(0));
+          gather(fsound.data(), B[8], Real(0));
+          gather(m.data(), B[9], Real(0));
+          gather(ffluid.data(), B[10], Real(0));
+          gather(finv_rho.data(), B[11], Real(1));
+          // Walls interact with fluid only: a dry wall cell has nothing to compute.
+          bool any_fluid = false;
+          for (std::size_t r = 0; r < n_ranges && !any_fluid; ++r)
+            any_fluid = std::any_of(ffluid.begin() + ranges[r].first,
+                                    ffluid.begin() + ranges[r].second,
+                                    [](const Real f) { return f > Real(0); });
+          if (!any_fluid)
+            {
+              for (std::uint32_t i = first; i < last; ++i)
+                {
+                  for (int d = 0; d < dim; ++d)
+                    acc[d][i] = Real(0);
+                  drho[i] = visc_rate[i] = Real(0);
+                }
+              continue;
+            }
+          const Real *X0 = B[0], *X1 = B[1], *X2 = B[2], *V0 = B[3], *V1 = B[4], *V2 = B[5],
                       *R = B[6], *P = B[7], *C = B[8], *M = B[9], *FL = B[10], *IR = B[11];
 
           for (std::uint32_t i = first; i < last; ++i)
             {
-              // Walls interact with fluid only: a dry wall cell has nothing to compute.
-              if (fluid_candidates == 0)
+              const Real xi0 = fpos[0][i], xi1 = fpos[1][i], xi2 = fpos[dim - 1][i];
+              const Real vi0 = fvel[0][i], vi1 = fvel[1][i], vi2 = fvel[dim - 1][i];
+              const Real ri = frho[i], pi = fpress[i], ci = fsound[i], fi = ffluid[i];
+              const Real inv_ri = Real(1) / ri;
+              // One accumulator per SIMD lane for each sum (a0..a2 the acceleration, ad the
+              // density rate, av the viscous rate, an the neighbour count), reduced across the
+              // lanes once per particle.
+              alignas(64) Real a0[width] = {}, a1[width] = {}, a2[width] = {}, ad[width] = {},
+                                av[width] = {}, an[width] = {};
+              for (std::size_t block = 0; block < padded; block += width)
                 {
-                  for (int d = 0; d < dim; ++d)
-                    acc[d][i] = 0.f;
-                  drho[i] = visc_rate[i] = 0.f;
-                  continue;
+                  // No branches and no short-circuit logic: masks are 0/1 floats.
+#pragma omp simd aligned(a0, a1, a2, ad, av, an : 64)
+                  for (std::size_t l = 0; l < width; ++l)
+                    {
+                      const std::size_t j  = block + l;
+                      const Real       d0 = xi0 - X0[j], d1 = xi1 - X1[j];
+                      const Real       d2 = dim == 3 ? xi2 - X2[j] : Real(0);
+                      const Real       r2 = d0 * d0 + d1 * d1 + d2 * d2;
+                      const Real       fj = FL[j];
+                      // 1 inside the support (not self), times 0 for wall–wall pairs.
+                      const Real in =
+                        Real(r2 < support2) * Real(r2 > self_r2) * std::max(fi, fj);
+                      const Real fac = kernel.gradient_factor(std::sqrt(r2) * inv_h) * in;
+                      const Real e0 = vi0 - V0[j], e1 = vi1 - V1[j];
+                      const Real e2  = dim == 3 ? vi2 - V2[j] : Real(0);
+                      const Real dot = e0 * d0 + e1 * d1 + e2 * d2;
+                      const Real rj = R[j], mj = M[j], inv_rj = IR[j];
+                      // 1/(r² + η²) and 2/(ρi + ρj) from one division.
+                      const Real rho_sum = ri + rj;
+                      const Real q       = Real(1) / ((r2 + eta2) * rho_sum);
+                      const Real inv_r2  = q * rho_sum;
+                      const Real inv_rho_mean = Real(2) * q * (r2 + eta2);
+                      const Real cbar         = Real(0.5) * (ci + C[j]);
+                      // Monaghan's Π_ij, acting only while the particles approach (v·r < 0).
+                      const Real visc =
+                        -alpha * cbar * hf * std::min(dot, Real(0)) * inv_r2 * inv_rho_mean;
+                      const Real g = -mj * ((pi + P[j]) * inv_ri * inv_rj + visc) * fac;
+                      a0[l] += g * d0;
+                      a1[l] += g * d1;
+                      if constexpr (dim == 3)
+                        a2[l] += g * d2;
+                      const Real psi =
+                        rj - ri - (hydro[0] * d0 + hydro[1] * d1 + hydro[2] * d2);
+                      const Real c = use_mean_sound * cbar + (Real(1) - use_mean_sound) * c0;
+                      ad[l] += mj * fac * dot +
+                               fi * fj * diffusion * c * mj * inv_rj * psi * fac * r2 * inv_r2;
+                      av[l] = std::max(av[l], in * dot * inv_r2);
+                      an[l] += in;
+                    }
                 }
-              const float xi0 = fpos[0][i], xi1 = fpos[1][i], xi2 = fpos[dim - 1][i];
-              const float vi0 = fvel[0][i], vi1 = fvel[1][i], vi2 = fvel[dim - 1][i];
-              const float ri = frho[i], pi = fpress[i], ci = fsound[i], fi = ffluid[i];
-              const float inv_ri = 1.f / ri;
-              float       s0 = 0, s1 = 0, s2 = 0, sd = 0, sv = 0, sc = 0;
-              // No branches and no short-circuit logic: masks are 0/1 floats.
-#pragma omp simd reduction(+ : s0, s1, s2, sd, sc) reduction(max : sv)
-              for (std::size_t j = 0; j < padded; ++j)
-                {
-                  const float d0 = xi0 - X0[j], d1 = xi1 - X1[j];
-                  const float d2 = dim == 3 ? xi2 - X2[j] : 0.f;
-                  const float r2 = d0 * d0 + d1 * d1 + d2 * d2;
-                  const float fj = FL[j];
-                  // 1 inside the support (not self), times 0 for wall–wall pairs.
-                  const float in = float(r2 < support2) * float(r2 > self_r2) * std::max(fi, fj);
-                  const float fac = kernel.gradient_factor(std::sqrt(r2) * inv_h) * in;
-                  const float e0 = vi0 - V0[j], e1 = vi1 - V1[j];
-                  const float e2  = dim == 3 ? vi2 - V2[j] : 0.f;
-                  const float dot = e0 * d0 + e1 * d1 + e2 * d2;
-                  const float rj = R[j], mj = M[j], inv_rj = IR[j];
-                  const float inv_r2 = 1.f / (r2 + eta2);
-                  const float cbar   = 0.5f * (ci + C[j]);
-                  // Monaghan's Π_ij, acting only while the particles approach (v_ij·r_ij < 0).
-                  const float visc =
-                    -alpha * cbar * hf * std::min(dot, 0.f) * inv_r2 / (0.5f * (ri + rj));
-                  const float g = -mj * ((pi + P[j]) * inv_ri * inv_rj + visc) * fac;
-                  s0 += g * d0;
-                  s1 += g * d1;
-                  s2 += g * d2;
-                  const float psi = rj - ri - (hydro[0] * d0 + hydro[1] * d1 + hydro[2] * d2);
-                  const float c   = use_mean_sound * cbar + (1.f - use_mean_sound) * c0;
-                  sd += mj * fac * dot +
-                        fi * fj * diffusion * c * mj * inv_rj * psi * fac * r2 * inv_r2;
-                  sv = std::max(sv, in * dot * inv_r2);
-                  sc += in;
-                }
-              acc[0][i] = s0;
-              acc[1][i] = s1;
+              acc[0][i] = sum_lanes(a0);
+              acc[1][i] = sum_lanes(a1);
               if constexpr (dim == 3)
-                acc[2][i] = s2;
-              drho[i]      = sd;
-              visc_rate[i] = sv;
-              count += std::uint64_t(sc + 0.5f);
+                acc[2][i] = sum_lanes(a2);
+              drho[i]      = sum_lanes(ad);
+              visc_rate[i] = max_lanes(av);
+              count += std::uint64_t(sum_lanes(an) + Real(0.5));
             }
         }
     }
@@ -380,7 +469,7 @@ namespace seiche::sph
     for (std::size_t i = 0; i < n; ++i)
       if (body_of[i] < 0)
         for (int d = 0; d < dim; ++d)
-          acc[d][i] += float(g[d]);
+          acc[d][i] += Real(g[d]);
   }
 
   template <int dim>

@@ -1,6 +1,6 @@
 // Smoothing kernels of support 2h. The solver only needs W(q) and the gradient factor
 // F(q) = (dW/dr)/r, so that ∇_i W_ij = F(q) r_ij with r_ij = r_i − r_j; both are written
-// branch-free in float so the pair loop vectorises.
+// branch-free, in the floating-point type of the pair loop (float), so that it vectorises.
 #pragma once
 
 #include <algorithm>
@@ -31,18 +31,20 @@ namespace seiche::sph
 
     double support_radius() const { return 2. * h; }
 
-    float value(const float q) const
+    template <class Real>
+    Real value(const Real q) const
     {
-      const float s  = std::max(1.f - 0.5f * q, 0.f);
-      const float s2 = s * s;
-      return float(alpha_d) * s2 * s2 * (2.f * q + 1.f);
+      const Real s  = std::max(Real(1) - Real(0.5) * q, Real(0));
+      const Real s2 = s * s;
+      return Real(alpha_d) * s2 * s2 * (Real(2) * q + Real(1));
     }
 
     /// (dW/dr)/r: dW/dq = −5 q α_D (1 − q/2)³, divided by h (dr) and by r = q h.
-    float gradient_factor(const float q) const
+    template <class Real>
+    Real gradient_factor(const Real q) const
     {
-      const float s = std::max(1.f - 0.5f * q, 0.f);
-      return float(-5. * alpha_d / (h * h)) * s * s * s;
+      const Real s = std::max(Real(1) - Real(0.5) * q, Real(0));
+      return Real(-5. * alpha_d / (h * h)) * s * s * s;
     }
 
     double h;
@@ -62,20 +64,22 @@ namespace seiche::sph
 
     double support_radius() const { return 2. * h; }
 
-    float value(const float q) const
+    template <class Real>
+    Real value(const Real q) const
     {
-      const float a = 2.f - q;
-      const float inner = 1.f - 1.5f * q * q + 0.75f * q * q * q;
-      const float outer = q < 2.f ? 0.25f * a * a * a : 0.f;
-      return float(alpha_d) * (q < 1.f ? inner : outer);
+      const Real a     = Real(2) - q;
+      const Real inner = Real(1) - Real(1.5) * q * q + Real(0.75) * q * q * q;
+      const Real outer = q < Real(2) ? Real(0.25) * a * a * a : Real(0);
+      return Real(alpha_d) * (q < Real(1) ? inner : outer);
     }
 
-    float gradient_factor(const float q) const
+    template <class Real>
+    Real gradient_factor(const Real q) const
     {
-      const float a     = 2.f - q;
-      const float inner = -3.f + 2.25f * q;
-      const float outer = q < 2.f ? -0.75f * a * a / (q > 1.f ? q : 1.f) : 0.f;
-      return float(alpha_d / (h * h)) * (q < 1.f ? inner : outer);
+      const Real a     = Real(2) - q;
+      const Real inner = Real(-3) + Real(2.25) * q;
+      const Real outer = q < Real(2) ? Real(-0.75) * a * a / (q > Real(1) ? q : Real(1)) : Real(0);
+      return Real(alpha_d / (h * h)) * (q < Real(1) ? inner : outer);
     }
 
     double h;

@@ -37,6 +37,15 @@ namespace seiche::sph
   public:
     using Point = Eigen::Matrix<double, dim, 1>;
 
+    /// The floating-point type of the pair arithmetic and of the particle copies it reads:
+    /// float, or double where the library is compiled with SEICHE_SPH_DOUBLE_PAIRS (only the
+    /// accuracy comparison in benchmarks/sph does that).
+#ifdef SEICHE_SPH_DOUBLE_PAIRS
+    using PairReal = double;
+#else
+    using PairReal = float;
+#endif
+
     explicit WeaklyCompressibleSPH(const FluidParameters &parameters);
 
     /// Fluid particles with their densities; every particle of mass `mass`.
@@ -145,9 +154,10 @@ namespace seiche::sph
     std::array<std::vector<double>, dim> pos0, vel0;
     std::vector<double>                  rho0;
 
-    // Float copies for the pair loop and its results.
-    std::array<std::vector<float>, dim> fpos, fvel, acc;
-    std::vector<float> frho, fpress, fsound, ffluid, drho, visc_rate;
+    // Copies for the pair loop (positions relative to the domain's lower corner) and its
+    // results, in PairReal.
+    std::array<std::vector<PairReal>, dim> fpos, fvel, acc;
+    std::vector<PairReal> frho, finv_rho, fpress, fsound, ffluid, drho, visc_rate;
 
     double        t = 0, dt_last = 0, dt_floor = 0;
     unsigned long steps        = 0;
