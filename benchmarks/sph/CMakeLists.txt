@@ -1,8 +1,25 @@
 # Run by hand (README.md):
-#   ./sph_throughput [csv] [steps] [max threads]   particle-steps/s, 1..max threads
+#   ./sph_throughput [csv] [steps] [max threads] [scenes]   particle-steps/s, 1..max threads
 #   ./sph_dam_break_convergence [csv]             front error and run time against dx
 #   ./sph_stability_sweep [csv] [sway periods]    CFL, c0, alpha sweeps; long resonant sway
-foreach(program sph_throughput sph_dam_break_convergence sph_stability_sweep)
+#   ./sph_pair_precision [csv], ./sph_pair_precision_double [csv]   float against double pairs
+foreach(program sph_throughput sph_dam_break_convergence sph_stability_sweep sph_pair_precision)
   add_executable(${program} ${program}.cc)
   target_link_libraries(${program} PRIVATE seiche_sph seiche_io)
+endforeach()
+
+# The sph library again with the pair arithmetic in double, for the accuracy and speed
+# comparison only (SEICHE_SPH_DOUBLE_PAIRS changes private member types: never link it with
+# seiche_sph).
+get_target_property(_sph_sources seiche_sph SOURCES)
+get_target_property(_sph_dir seiche_sph SOURCE_DIR)
+list(TRANSFORM _sph_sources PREPEND ${_sph_dir}/)
+add_library(seiche_sph_double_pairs STATIC ${_sph_sources})
+target_compile_definitions(seiche_sph_double_pairs PUBLIC SEICHE_SPH_DOUBLE_PAIRS)
+target_include_directories(seiche_sph_double_pairs PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(seiche_sph_double_pairs PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE seiche_fast_flags)
+foreach(program sph_throughput sph_pair_precision)
+  add_executable(${program}_double ${program}.cc)
+  target_link_libraries(${program}_double PRIVATE seiche_sph_double_pairs)
 endforeach()
