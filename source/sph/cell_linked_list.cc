@@ -55,6 +55,7 @@ namespace seiche::sph
     const std::size_t n_cells_total = cell_start.size() - 1;
     unsorted_cell.resize(n);
     std::size_t outside = 0;
+#pragma omp parallel for schedule(static) reduction(+ : outside) if (n >= 4000)
     for (std::size_t i = 0; i < n; ++i)
       {
         std::uint32_t cell = 0, stride = 1;

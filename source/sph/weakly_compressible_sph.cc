@@ -50,13 +50,19 @@ namespace seiche::sph
       return reduce_lanes(a, [](const Real x, const Real y) { return std::max(x, y); });
     }
 
+    /// v[i] = v[order[i]] through scratch, by all threads of the enclosing parallel region
+    /// (or by the one thread outside any).
     template <class T>
-    void permute(std::vector<T> &v, const std::vector<std::uint32_t> &order, std::vector<T> &tmp)
+    void permute(std::vector<T> &v, const std::vector<std::uint32_t> &order,
+                 std::vector<T> &scratch)
     {
-      tmp.resize(v.size());
-      for (std::size_t i = 0; i < v.size(); ++i)
-        tmp[i] = v[order[i]];
-      v.swap(tmp);
+      const std::size_t n = v.size();
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i)
+        scratch[i] = v[order[i]];
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i)
+        v[i] = scratch[i];
     }
   } // namespace
 
@@ -176,19 +182,25 @@ namespace seiche::sph
     if (outside > 0)
       throw SimulationStopped(t, std::to_string(outside) +
                                    " particle(s) left the domain box (particles excluded)");
-    const auto         &order = cells.order();
-    std::vector<double> tmp;
-    for (int d = 0; d < dim; ++d)
-      {
-        permute(pos[d], order, tmp);
-        permute(vel[d], order, tmp);
-      }
-    permute(rho, order, tmp);
-    std::vector<float> tmp_f;
-    permute(m, order, tmp_f);
-    std::vector<std::int32_t> tmp_i;
-    permute(body_of, order, tmp_i);
-    permute(wall_slot, order, tmp_i);
+    // Every array in the new order, in one parallel region with persistent scratch space
+    // (no allocation, so no page faults, per step).
+    const auto       &order = cells.order();
+    const std::size_t n     = order.size();
+    scratch_double.resize(n);
+    scratch_float.resize(n);
+    scratch_int.resize(n);
+#pragma omp parallel if (n >= parallel_threshold)
+    {
+      for (int d = 0; d < dim; ++d)
+        {
+          permute(pos[d], order, scratch_double);
+          permute(vel[d], order, scratch_double);
+        }
+      permute(rho, order, scratch_double);
+      permute(m, order, scratch_float);
+      permute(body_of, order, scratch_int);
+      permute(wall_slot, order, scratch_int);
+    }
   }
 
   template <int dim>
@@ -239,48 +251,47 @@ namespace seiche::sph
     ffluid.resize(n);
     drho.resize(n);
     visc_rate.resize(n);
+    // Tait (eq. 7), p = B (x^γ − 1) and c = c0 x^((γ−1)/2) with x = ρ/ρ0: for the usual γ = 7
+    // by multiplications (p from x⁷, c = c0 x³), so that the loop vectorises; else by pow.
+    const double rho_ref = prm.reference_density, b = eos.b, c0 = prm.speed_of_sound;
+    const double *x[dim], *v[dim], *r = rho.data();
+    PairReal     *fx[dim], *fv[dim];
     for (int d = 0; d < dim; ++d)
       {
-        const double *x = pos[d].data(), *v = vel[d].data(), lower = domain_lower[d];
-        PairReal        *fx = fpos[d].data(), *fv = fvel[d].data();
-#pragma omp parallel for simd schedule(static) if (n >= parallel_threshold)
-        for (std::size_t i = 0; i < n; ++i)
-          {
-            fx[i] = PairReal(x[i] - lower);
-            fv[i] = PairReal(v[i]);
-          }
+        x[d]  = pos[d].data();
+        v[d]  = vel[d].data();
+        fx[d] = fpos[d].data();
+        fv[d] = fvel[d].data();
       }
-    // Tait (eq. 7) without pow for an integer γ < 16 (γ = 7 is the rule): with x = ρ/ρ0,
-    // p = B (x^γ − 1) and c = c0 x^((γ−1)/2) = c0 √(x^γ / x); x^γ by squaring, four fixed steps.
-    const double rho_ref = prm.reference_density, b = eos.b, c0 = prm.speed_of_sound;
-    const int    gamma_int     = int(std::lround(prm.gamma));
-    const bool   integer_gamma = double(gamma_int) == prm.gamma && gamma_int >= 1 && gamma_int < 16;
-    const double *r = rho.data();
-    const auto    mirror = [&](const auto &power_gamma) {
+    const auto lower  = domain_lower;
+    const auto mirror = [&](const auto &tait) {
 #pragma omp parallel for simd schedule(static) if (n >= parallel_threshold)
       for (std::size_t i = 0; i < n; ++i)
         {
-          const double x       = r[i] / rho_ref;
-          const double x_gamma = power_gamma(x);
-          frho[i]              = PairReal(r[i]);
-          finv_rho[i]          = PairReal(1. / r[i]);
-          fpress[i]            = PairReal(b * (x_gamma - 1.));
-          fsound[i]            = PairReal(c0 * std::sqrt(x_gamma / x));
-          ffluid[i]            = body_of[i] < 0 ? PairReal(1) : PairReal(0);
+          for (int d = 0; d < dim; ++d)
+            {
+              fx[d][i] = PairReal(x[d][i] - lower[d]);
+              fv[d][i] = PairReal(v[d][i]);
+            }
+          double x_gamma, x_sound;
+          tait(r[i] / rho_ref, x_gamma, x_sound);
+          frho[i]     = PairReal(r[i]);
+          finv_rho[i] = PairReal(1. / r[i]);
+          fpress[i]   = PairReal(b * (x_gamma - 1.));
+          fsound[i]   = PairReal(c0 * x_sound);
+          ffluid[i]   = body_of[i] < 0 ? PairReal(1) : PairReal(0);
         }
     };
-    if (integer_gamma)
-      mirror([gamma_int](const double x) {
-        double x_gamma = 1., power = x;
-        for (int bit = 0; bit < 4; ++bit)
-          {
-            x_gamma *= (gamma_int >> bit) & 1 ? power : 1.;
-            power *= power;
-          }
-        return x_gamma;
+    if (prm.gamma == 7.)
+      mirror([](const double x_rho, double &x_gamma, double &x_sound) {
+        x_sound = x_rho * x_rho * x_rho;
+        x_gamma = x_sound * x_sound * x_rho;
       });
     else
-      mirror([gamma = prm.gamma](const double x) { return std::pow(x, gamma); });
+      mirror([gamma = prm.gamma](const double x_rho, double &x_gamma, double &x_sound) {
+        x_gamma = std::pow(x_rho, gamma);
+        x_sound = std::pow(x_rho, 0.5 * (gamma - 1.));
+      });
     if (prm.kernel == KernelType::wendland)
       compute_rates_with(WendlandKernel<dim>(h));
     else
@@ -313,7 +324,9 @@ namespace seiche::sph
                               Real(-2. * prm.delta * h);
     const Real use_mean_sound =
       prm.density_diffusion == DensityDiffusion::molteni ? Real(1) : Real(0);
-    std::array<Real, 3> hydro{Real(0), Real(0), Real(0)};
+    std::array<Real, 3> hydro{Real(0), Real(0), Real(0)}, gravity{Real(0), Real(0), Real(0)};
+    for (int d = 0; d < dim; ++d)
+      gravity[d] = Real(from_3d<dim>(prm.gravity)[d]);
     if (prm.density_diffusion == DensityDiffusion::fourtakas)
       {
         const Point g = from_3d<dim>(prm.gravity);
@@ -452,10 +465,11 @@ namespace seiche::sph
                       an[l] += in;
                     }
                 }
-              acc[0][i] = sum_lanes(a0);
-              acc[1][i] = sum_lanes(a1);
+              // Gravity on fluid particles only (fi = 1 fluid, 0 wall).
+              acc[0][i] = sum_lanes(a0) + fi * gravity[0];
+              acc[1][i] = sum_lanes(a1) + fi * gravity[1];
               if constexpr (dim == 3)
-                acc[2][i] = sum_lanes(a2);
+                acc[2][i] = sum_lanes(a2) + fi * gravity[2];
               drho[i]      = sum_lanes(ad);
               visc_rate[i] = max_lanes(av);
               count += std::uint64_t(sum_lanes(an) + Real(0.5));
@@ -463,13 +477,6 @@ namespace seiche::sph
         }
     }
     interactions = count;
-
-    const Point g = from_3d<dim>(prm.gravity);
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
-    for (std::size_t i = 0; i < n; ++i)
-      if (body_of[i] < 0)
-        for (int d = 0; d < dim; ++d)
-          acc[d][i] += Real(g[d]);
   }
 
   template <int dim>

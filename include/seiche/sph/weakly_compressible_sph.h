@@ -159,6 +159,11 @@ namespace seiche::sph
     std::array<std::vector<PairReal>, dim> fpos, fvel, acc;
     std::vector<PairReal> frho, finv_rho, fpress, fsound, ffluid, drho, visc_rate;
 
+    // Scratch space of sort_particles.
+    std::vector<double>       scratch_double;
+    std::vector<float>        scratch_float;
+    std::vector<std::int32_t> scratch_int;
+
     double        t = 0, dt_last = 0, dt_floor = 0;
     unsigned long steps        = 0;
     std::uint64_t interactions = 0;
