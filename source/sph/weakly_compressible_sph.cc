@@ -237,18 +237,21 @@ namespace seiche::sph
   template <int dim>
   void WeaklyCompressibleSPH<dim>::compute_rates()
   {
-    const std::size_t n = rho.size();
+    // The copies the pair loop gathers from have simd_width elements more than particles,
+    // so that it copies whole SIMD widths.
+    const std::size_t n = rho.size(), n_padded = n + simd_width;
     for (int d = 0; d < dim; ++d)
       {
-        fpos[d].resize(n);
-        fvel[d].resize(n);
+        fpos[d].resize(n_padded);
+        fvel[d].resize(n_padded);
         acc[d].resize(n);
       }
-    frho.resize(n);
-    finv_rho.resize(n);
-    fpress.resize(n);
-    fsound.resize(n);
-    ffluid.resize(n);
+    frho.resize(n_padded);
+    finv_rho.resize(n_padded);
+    fpress.resize(n_padded);
+    fsound.resize(n_padded);
+    ffluid.resize(n_padded);
+    fmass.resize(n_padded);
     drho.resize(n);
     visc_rate.resize(n);
     // Tait (eq. 7), p = B (x^γ − 1) and c = c0 x^((γ−1)/2) with x = ρ/ρ0: for the usual γ = 7
@@ -280,6 +283,7 @@ namespace seiche::sph
           fpress[i]   = PairReal(b * (x_gamma - 1.));
           fsound[i]   = PairReal(c0 * x_sound);
           ffluid[i]   = body_of[i] < 0 ? PairReal(1) : PairReal(0);
+          fmass[i]    = PairReal(m[i]);
         }
     };
     if (prm.gamma == 7.)
@@ -362,20 +366,22 @@ namespace seiche::sph
           });
           const std::size_t padded = (len + width - 1) / width * width;
           for (auto &v : buffer)
-            if (v.size() < padded)
-              v.resize(padded);
+            if (v.size() < padded + width)
+              v.resize(padded + width);
           for (int k = 0; k < 12; ++k)
             B[k] = buffer[k].data();
-          const auto gather = [&](const auto *source, Real *target, const Real pad) {
+          // Whole SIMD widths are copied (the source arrays are padded); what a range copies
+          // beyond its end is overwritten by the next range or by the padding.
+          const auto gather = [&](const Real *source, Real *target, const Real pad) {
             std::size_t fill = 0;
             for (std::size_t r = 0; r < n_ranges; ++r)
               {
-                // Short ranges (a few dozen floats): an inline loop, not a call to memmove.
-                const auto       *from = source + ranges[r].first;
+                const Real       *from = source + ranges[r].first;
                 const std::size_t size = ranges[r].second - ranges[r].first;
+                for (std::size_t k = 0; k < size; k += width)
 #pragma omp simd
-                for (std::size_t k = 0; k < size; ++k)
-                  target[fill + k] = from[k];
+                  for (std::size_t l = 0; l < width; ++l)
+                    target[fill + k + l] = from[k + l];
                 fill += size;
               }
 #pragma omp simd
@@ -390,7 +396,7 @@ namespace seiche::sph
           gather(frho.data(), B[6], Real(1));
           gather(fpress.data(), B[7], Real(0));
           gather(fsound.data(), B[8], Real(0));
-          gather(m.data(), B[9], Real(0));
+          gather(fmass.data(), B[9], Real(0));
           gather(ffluid.data(), B[10], Real(0));
           gather(finv_rho.data(), B[11], Real(1));
           // Walls interact with fluid only: a dry wall cell has nothing to compute.
@@ -412,6 +418,8 @@ namespace seiche::sph
           const Real *X0 = B[0], *X1 = B[1], *X2 = B[2], *V0 = B[3], *V1 = B[4], *V2 = B[5],
                       *R = B[6], *P = B[7], *C = B[8], *M = B[9], *FL = B[10], *IR = B[11];
 
+          // The neighbour count of the cell's particles, per lane.
+          alignas(64) Real an[width] = {};
           for (std::uint32_t i = first; i < last; ++i)
             {
               const Real xi0 = fpos[0][i], xi1 = fpos[1][i], xi2 = fpos[dim - 1][i];
@@ -419,10 +427,9 @@ namespace seiche::sph
               const Real ri = frho[i], pi = fpress[i], ci = fsound[i], fi = ffluid[i];
               const Real inv_ri = Real(1) / ri;
               // One accumulator per SIMD lane for each sum (a0..a2 the acceleration, ad the
-              // density rate, av the viscous rate, an the neighbour count), reduced across the
-              // lanes once per particle.
+              // density rate, av the viscous rate), reduced across the lanes once per particle.
               alignas(64) Real a0[width] = {}, a1[width] = {}, a2[width] = {}, ad[width] = {},
-                                av[width] = {}, an[width] = {};
+                                av[width] = {};
               for (std::size_t block = 0; block < padded; block += width)
                 {
                   // No branches and no short-circuit logic: masks are 0/1 floats.
@@ -472,8 +479,8 @@ namespace seiche::sph
                 acc[2][i] = sum_lanes(a2) + fi * gravity[2];
               drho[i]      = sum_lanes(ad);
               visc_rate[i] = max_lanes(av);
-              count += std::uint64_t(sum_lanes(an) + Real(0.5));
             }
+          count += std::uint64_t(sum_lanes(an) + Real(0.5));
         }
     }
     interactions = count;

@@ -157,7 +157,7 @@ namespace seiche::sph
     // Copies for the pair loop (positions relative to the domain's lower corner) and its
     // results, in PairReal.
     std::array<std::vector<PairReal>, dim> fpos, fvel, acc;
-    std::vector<PairReal> frho, finv_rho, fpress, fsound, ffluid, drho, visc_rate;
+    std::vector<PairReal> frho, finv_rho, fpress, fsound, ffluid, fmass, drho, visc_rate;
 
     // Scratch space of sort_particles.
     std::vector<double>       scratch_double;
