@@ -8,6 +8,7 @@
 // 1-minute load average at the start of each measurement: on a shared machine the CPU-time rate
 // is the figure that does not depend on the load.
 //   sph_throughput [output.csv] [steps] [max threads] [all|dambreak|tank|scaling]
+//                  [cells per support: 1 (3^dim blocks of 2h cells, default) or 2 (5^dim of h)]
 #include <seiche/sph/tank_particles.h>
 #include <seiche/sph/weakly_compressible_sph.h>
 
@@ -40,10 +41,13 @@ namespace
   }
 
   /// The dam break of the benchmark with a/Δx particles across the column.
+  unsigned int cells_per_support = 1;
+
   std::unique_ptr<WeaklyCompressibleSPH<2>> make_dam_break(const double per_side)
   {
     const double    a = 0.05715;
     FluidParameters prm;
+    prm.cells_per_support = cells_per_support;
     prm.particle_spacing = a / per_side;
     prm.speed_of_sound   = 10. * std::sqrt(9.81 * a);
     RectangularTank tank;
@@ -57,6 +61,7 @@ namespace
   std::unique_ptr<WeaklyCompressibleSPH<3>> make_sloshing_tank(const double dx)
   {
     FluidParameters prm;
+    prm.cells_per_support = cells_per_support;
     prm.particle_spacing = dx;
     prm.speed_of_sound   = 10. * std::sqrt(9.81 * 0.40125);
     RectangularTank tank;
@@ -105,11 +110,12 @@ int main(int argc, char **argv)
   const int         steps       = argc > 2 ? std::stoi(argv[2]) : 200;
   const int         max_threads = argc > 3 ? std::stoi(argv[3]) : 2;
   const std::string which       = argc > 4 ? argv[4] : "all";
-  if (steps < 1 || max_threads < 1 ||
+  cells_per_support             = argc > 5 ? unsigned(std::stoi(argv[5])) : 1u;
+  if (steps < 1 || max_threads < 1 || (cells_per_support != 1 && cells_per_support != 2) ||
       (which != "all" && which != "dambreak" && which != "tank" && which != "scaling"))
     {
       std::cerr << "usage: sph_throughput [output.csv] [steps >= 1] [max threads >= 1] "
-                   "[all|dambreak|tank|scaling]\n";
+                   "[all|dambreak|tank|scaling] [cells per support 1|2]\n";
       return 1;
     }
   // resolution: a/Δx for the dam break, Δx (m) for the tank.

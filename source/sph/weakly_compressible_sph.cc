@@ -51,7 +51,9 @@ namespace seiche::sph
     }
 
     /// v[i] = v[order[i]] through scratch, by all threads of the enclosing parallel region
-    /// (or by the one thread outside any).
+    /// (or by the one thread outside any). One barrier, after the gather: the copy back needs
+    /// none, since with the same static schedule each thread reads back the part of scratch it
+    /// wrote itself, and the next permute's gather writes only that part again.
     template <class T>
     void permute(std::vector<T> &v, const std::vector<std::uint32_t> &order,
                  std::vector<T> &scratch)
@@ -60,7 +62,7 @@ namespace seiche::sph
 #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i)
         scratch[i] = v[order[i]];
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
       for (std::size_t i = 0; i < n; ++i)
         v[i] = scratch[i];
     }
