@@ -259,34 +259,40 @@ namespace seiche::sph
     // Tait (eq. 7), p = B (x^γ − 1) and c = c0 x^((γ−1)/2) with x = ρ/ρ0: for the usual γ = 7
     // by multiplications (p from x⁷, c = c0 x³), so that the loop vectorises; else by pow.
     const double rho_ref = prm.reference_density, b = eos.b, c0 = prm.speed_of_sound;
-    const double *x[dim], *v[dim], *r = rho.data();
-    PairReal     *fx[dim], *fv[dim];
-    for (int d = 0; d < dim; ++d)
+    // One parallel region, its loops without barriers between them; every array is reached
+    // through a local pointer, so that the loops vectorise.
+    const auto mirror = [&](const auto tait) {
+#pragma omp parallel if (n >= parallel_threshold)
       {
-        x[d]  = pos[d].data();
-        v[d]  = vel[d].data();
-        fx[d] = fpos[d].data();
-        fv[d] = fvel[d].data();
+        for (int d = 0; d < dim; ++d)
+          {
+            const double *x = pos[d].data(), *v = vel[d].data(), lower = domain_lower[d];
+            PairReal     *fx = fpos[d].data(), *fv = fvel[d].data();
+#pragma omp for simd schedule(static) nowait
+            for (std::size_t i = 0; i < n; ++i)
+              {
+                fx[i] = PairReal(x[i] - lower);
+                fv[i] = PairReal(v[i]);
+              }
+          }
+        const double       *r    = rho.data();
+        const float        *mass = m.data();
+        const std::int32_t *body = body_of.data();
+        PairReal *rho_f = frho.data(), *inv_rho_f = finv_rho.data(), *p_f = fpress.data(),
+                 *c_f = fsound.data(), *fluid_f = ffluid.data(), *mass_f = fmass.data();
+#pragma omp for simd schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            double x_gamma, x_sound;
+            tait(r[i] / rho_ref, x_gamma, x_sound);
+            rho_f[i]     = PairReal(r[i]);
+            inv_rho_f[i] = PairReal(1. / r[i]);
+            p_f[i]       = PairReal(b * (x_gamma - 1.));
+            c_f[i]       = PairReal(c0 * x_sound);
+            fluid_f[i]   = body[i] < 0 ? PairReal(1) : PairReal(0);
+            mass_f[i]    = PairReal(mass[i]);
+          }
       }
-    const auto lower  = domain_lower;
-    const auto mirror = [&](const auto &tait) {
-#pragma omp parallel for simd schedule(static) if (n >= parallel_threshold)
-      for (std::size_t i = 0; i < n; ++i)
-        {
-          for (int d = 0; d < dim; ++d)
-            {
-              fx[d][i] = PairReal(x[d][i] - lower[d]);
-              fv[d][i] = PairReal(v[d][i]);
-            }
-          double x_gamma, x_sound;
-          tait(r[i] / rho_ref, x_gamma, x_sound);
-          frho[i]     = PairReal(r[i]);
-          finv_rho[i] = PairReal(1. / r[i]);
-          fpress[i]   = PairReal(b * (x_gamma - 1.));
-          fsound[i]   = PairReal(c0 * x_sound);
-          ffluid[i]   = body_of[i] < 0 ? PairReal(1) : PairReal(0);
-          fmass[i]    = PairReal(m[i]);
-        }
     };
     if (prm.gamma == 7.)
       mirror([](const double x_rho, double &x_gamma, double &x_sound) {
