@@ -325,8 +325,6 @@ namespace seiche::sph
     const Real       self_r2  = Real(1e-12 * h * h);
     const Real       eta2     = Real(0.01 * h * h);
     const Real       inv_h    = Real(1. / h);
-    const Real       hf       = Real(h);
-    const Real       alpha    = Real(prm.alpha);
     const Real c0 = Real(prm.speed_of_sound);
     // Diffusion term −2δh c (m_j/ρ_j) ψ_ij (r_ij·∇W)/(r² + η²), ψ_ij = ρ_j − ρ_i (Molteni,
     // c = c̄_ij) or ψ_ij = ρ_j − ρ_i − ρ^H_ji (Fourtakas, c = c0), with the hydrostatic
@@ -334,8 +332,10 @@ namespace seiche::sph
     const Real diffusion = prm.density_diffusion == DensityDiffusion::none ?
                               Real(0) :
                               Real(-2. * prm.delta * h);
-    const Real use_mean_sound =
-      prm.density_diffusion == DensityDiffusion::molteni ? Real(1) : Real(0);
+    const bool mean_sound        = prm.density_diffusion == DensityDiffusion::molteni;
+    const Real sound_constant    = mean_sound ? Real(0) : c0;
+    const Real sound_mean_weight = mean_sound ? Real(0.5) : Real(0);
+    const Real minus_alpha_h     = Real(-prm.alpha * h);
     std::array<Real, 3> hydro{Real(0), Real(0), Real(0)}, gravity{Real(0), Real(0), Real(0)};
     for (int d = 0; d < dim; ++d)
       gravity[d] = Real(from_3d<dim>(prm.gravity)[d]);
@@ -433,7 +433,8 @@ namespace seiche::sph
               const Real xi0 = fpos[0][i], xi1 = fpos[1][i], xi2 = fpos[dim - 1][i];
               const Real vi0 = fvel[0][i], vi1 = fvel[1][i], vi2 = fvel[dim - 1][i];
               const Real ri = frho[i], pi = fpress[i], ci = fsound[i], fi = ffluid[i];
-              const Real inv_ri = Real(1) / ri;
+              const Real inv_ri      = Real(1) / ri;
+              const Real diffusion_i = fi * diffusion;
               // One accumulator per SIMD lane for each sum (a0..a2 the acceleration, ad the
               // density rate, av the viscous rate), reduced across the lanes once per particle.
               alignas(64) Real a0[width] = {}, a1[width] = {}, a2[width] = {}, ad[width] = {},
@@ -457,25 +458,28 @@ namespace seiche::sph
                       const Real e2  = dim == 3 ? vi2 - V2[j] : Real(0);
                       const Real dot = e0 * d0 + e1 * d1 + e2 * d2;
                       const Real rj = R[j], mj = M[j], inv_rj = IR[j];
-                      // 1/(r² + η²) and 2/(ρi + ρj) from one division.
+                      // q = 1/((r² + η²)(ρi + ρj)): 1/(r² + η²) = q (ρi + ρj), and the
+                      // viscous factor c̄ / ((r² + η²) ρ̄) = (ci + cj) q.
                       const Real rho_sum = ri + rj;
                       const Real q       = Real(1) / ((r2 + eta2) * rho_sum);
                       const Real inv_r2  = q * rho_sum;
-                      const Real inv_rho_mean = Real(2) * q * (r2 + eta2);
-                      const Real cbar         = Real(0.5) * (ci + C[j]);
-                      // Monaghan's Π_ij, acting only while the particles approach (v·r < 0).
-                      const Real visc =
-                        -alpha * cbar * hf * std::min(dot, Real(0)) * inv_r2 * inv_rho_mean;
-                      const Real g = -mj * ((pi + P[j]) * inv_ri * inv_rj + visc) * fac;
+                      const Real c_sum   = ci + C[j];
+                      // Monaghan's Π_ij = −α c̄ h (v·r)/((r² + η²) ρ̄), acting only while the
+                      // particles approach (v·r < 0).
+                      const Real visc = minus_alpha_h * c_sum * std::min(dot, Real(0)) * q;
+                      const Real mass_fac = mj * fac;
+                      const Real g = -mass_fac * ((pi + P[j]) * inv_ri * inv_rj + visc);
                       a0[l] += g * d0;
                       a1[l] += g * d1;
                       if constexpr (dim == 3)
                         a2[l] += g * d2;
-                      const Real psi =
-                        rj - ri - (hydro[0] * d0 + hydro[1] * d1 + hydro[2] * d2);
-                      const Real c = use_mean_sound * cbar + (Real(1) - use_mean_sound) * c0;
-                      ad[l] += mj * fac * dot +
-                               fi * fj * diffusion * c * mj * inv_rj * psi * fac * r2 * inv_r2;
+                      Real hydro_dot = hydro[0] * d0 + hydro[1] * d1;
+                      if constexpr (dim == 3)
+                        hydro_dot += hydro[2] * d2;
+                      const Real psi = rj - ri - hydro_dot;
+                      // c = c̄ (Molteni) or c0 (Fourtakas).
+                      const Real c = sound_constant + sound_mean_weight * c_sum;
+                      ad[l] += mass_fac * (dot + diffusion_i * fj * c * inv_rj * psi * r2 * inv_r2);
                       av[l] = std::max(av[l], in * dot * inv_r2);
                       an[l] += in;
                     }
