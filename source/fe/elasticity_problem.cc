@@ -487,24 +487,8 @@ namespace seiche::fe
   }
 
   template <int dim>
-  double ElasticityProblem<dim>::surface_area(const std::string &surface) const
-  {
-    const types::boundary_id id = boundary_id(surface);
-    FEFaceValues<dim>        fv(*mapping, *fe, *face_quadrature, update_JxW_values);
-    double                   area = 0;
-    for (const auto &cell : dof_handler.active_cell_iterators())
-      for (const unsigned f : cell->face_indices())
-        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
-          {
-            fv.reinit(cell, f);
-            for (const unsigned q : fv.quadrature_point_indices())
-              area += fv.JxW(q);
-          }
-    return area;
-  }
-
-  template <int dim>
-  Vector3 ElasticityProblem<dim>::surface_centroid(const std::string &surface) const
+  std::pair<double, Point<dim>>
+  ElasticityProblem<dim>::surface_area_and_moment(const std::string &surface) const
   {
     const types::boundary_id id = boundary_id(surface);
     FEFaceValues<dim> fv(*mapping, *fe, *face_quadrature, update_JxW_values | update_quadrature_points);
@@ -521,6 +505,19 @@ namespace seiche::fe
                 moment += fv.JxW(q) * fv.quadrature_point(q);
               }
           }
+    return {area, moment};
+  }
+
+  template <int dim>
+  double ElasticityProblem<dim>::surface_area(const std::string &surface) const
+  {
+    return surface_area_and_moment(surface).first;
+  }
+
+  template <int dim>
+  Vector3 ElasticityProblem<dim>::surface_centroid(const std::string &surface) const
+  {
+    const auto [area, moment] = surface_area_and_moment(surface);
     return to_vector3<dim>(Point<dim>(moment / area));
   }
 

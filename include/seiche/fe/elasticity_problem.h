@@ -129,7 +129,7 @@ namespace seiche::fe
                                  const dealii::TrilinosWrappers::MPI::Vector &f,
                                  const Vector3                               &reference) const;
 
-    /// Area-weighted centroid of a named surface.
+    /// Area-weighted centroid and area of a named surface.
     Vector3 surface_centroid(const std::string &surface) const;
     double  surface_area(const std::string &surface) const;
 
@@ -161,6 +161,9 @@ namespace seiche::fe
     const std::vector<unsigned int> &get_solve_iterations() const { return solve_iterations; }
 
   private:
+    /// ∫_S dA and ∫_S x dA over a named surface.
+    std::pair<double, dealii::Point<dim>> surface_area_and_moment(const std::string &surface) const;
+
     /// Elasticity tensor-free form of σ(ε) = λ tr(ε) I + 2 μ ε, with the plane-stress λ in 2-D.
     double effective_lambda() const;
     void   check_surface(const std::string &surface) const;
