@@ -39,5 +39,7 @@ namespace seiche::sph
             "'minimum time step fraction' must lie in (0, 1)", min_time_step_fraction);
     require(penetration_tolerance > 0, "'penetration tolerance' must be positive",
             penetration_tolerance);
+    require(max_excluded_fraction >= 0 && max_excluded_fraction < 1,
+            "'maximum excluded fraction' must lie in [0, 1)", max_excluded_fraction);
   }
 } // namespace seiche::sph

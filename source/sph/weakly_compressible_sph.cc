@@ -129,6 +129,7 @@ namespace seiche::sph
     cells.reinit(domain_lower, domain_upper, 2. * h, prm.cells_per_support);
     dt_floor    = prm.min_time_step_fraction * prm.cfl * h / prm.speed_of_sound;
     initialized = true;
+    initial_fluid_mass = total_fluid_mass();
     check_state();
     sort_particles();
     compute_rates();
@@ -491,9 +492,11 @@ namespace seiche::sph
     dt_last = dt;
     ++steps;
     place_walls(t);
+    exclude_particles();
     check_state();
     sort_particles();
     compute_rates();
+    check_excluded_fraction();
     return dt;
   }
 
@@ -509,6 +512,84 @@ namespace seiche::sph
         // Avoid a sliver of a step at the end: split the last two evenly.
         const double limit = remaining <= dt ? remaining : (remaining < 2. * dt ? 0.5 * remaining : dt);
         step(limit);
+      }
+  }
+
+  // Exclusion as DualSPHysics does it (RhopOut, PosOut): a fluid particle whose density left
+  // the band or that left the domain box is taken out of the run and counted, its mass kept in
+  // the books. The run stops once the excluded mass passes max_excluded_fraction of the initial
+  // fluid mass (with 0: at the first such particle), checked once the step is complete so that
+  // the stopped state is consistent. NaN states are left to check_state().
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::exclude_particles()
+  {
+    const double      rho_lo = prm.min_density_ratio * prm.reference_density;
+    const double      rho_hi = prm.max_density_ratio * prm.reference_density;
+    const std::size_t n      = rho.size();
+    std::size_t       kept   = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        bool outside = false;
+        for (int d = 0; d < dim; ++d)
+          outside = outside || pos[d][i] < domain_lower[d] || pos[d][i] > domain_upper[d];
+        const bool out_of_band = rho[i] < rho_lo || rho[i] > rho_hi;
+        if (body_of[i] < 0 && (outside || out_of_band))
+          {
+            std::ostringstream s;
+            if (out_of_band)
+              s << "fluid density " << rho[i] << " kg/m^3 outside the band [" << rho_lo << ", "
+                << rho_hi << "]";
+            else
+              s << "fluid particle left the domain box";
+            s << ", particle at (";
+            for (int d = 0; d < dim; ++d)
+              s << (d ? ", " : "") << pos[d][i];
+            s << ") m";
+            ++(out_of_band ? excluded.density : excluded.domain);
+            excluded.mass += m[i];
+            excluded.last_time   = t;
+            excluded.last_reason = s.str();
+            continue;
+          }
+        if (kept != i)
+          {
+            for (int d = 0; d < dim; ++d)
+              {
+                pos[d][kept] = pos[d][i];
+                vel[d][kept] = vel[d][i];
+              }
+            rho[kept]       = rho[i];
+            m[kept]         = m[i];
+            body_of[kept]   = body_of[i];
+            wall_slot[kept] = wall_slot[i];
+          }
+        ++kept;
+      }
+    if (kept == n)
+      return;
+    for (int d = 0; d < dim; ++d)
+      {
+        pos[d].resize(kept);
+        vel[d].resize(kept);
+      }
+    rho.resize(kept);
+    m.resize(kept);
+    body_of.resize(kept);
+    wall_slot.resize(kept);
+    n_fluid -= n - kept;
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::check_excluded_fraction() const
+  {
+    if (excluded.mass > prm.max_excluded_fraction * initial_fluid_mass)
+      {
+        std::ostringstream s;
+        s << excluded.count() << " fluid particle(s) excluded (" << excluded.density
+          << " for density, " << excluded.domain << " for leaving the domain), "
+          << 100. * excluded.mass / initial_fluid_mass << " % of the fluid mass, above the limit "
+          << 100. * prm.max_excluded_fraction << " %; latest: " << excluded.last_reason;
+        throw SimulationStopped(t, s.str());
       }
   }
 

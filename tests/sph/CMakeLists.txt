@@ -11,3 +11,7 @@ seiche_add_test(NAME sph_sloshing SOURCES sloshing_test.cc LIBRARIES seiche_sph
 if(TARGET seiche)
   seiche_add_test(NAME sph_scenes SOURCES sph_scenes_test.cc LIBRARIES seiche_io TIMEOUT 600)
 endif()
+seiche_add_test(NAME sph_resonant_sway_stress SOURCES resonant_sway_stress_test.cc
+  LIBRARIES seiche_sph LABELS stress TIMEOUT 7200)
+seiche_add_test(NAME sph_particle_exclusion SOURCES particle_exclusion_test.cc
+  LIBRARIES seiche_sph TIMEOUT 60)

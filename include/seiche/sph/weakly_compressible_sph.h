@@ -17,6 +17,7 @@
 #include <array>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace seiche::sph
@@ -29,6 +30,18 @@ namespace seiche::sph
     SimulationStopped(double time, const std::string &reason);
     double time;
     std::string reason;
+  };
+
+  /// Fluid particles removed from a run by the exclusion guard, by reason, and their mass
+  /// (per unit breadth in 2-D, as the particle masses).
+  struct ExcludedParticles
+  {
+    std::size_t density = 0; ///< density left the band [min, max density ratio] ρ0
+    std::size_t domain  = 0; ///< position left the domain box
+    double      mass    = 0;
+    double      last_time = 0;        ///< time of the latest exclusion (s)
+    std::string last_reason;          ///< its reason and place
+    std::size_t count() const { return density + domain; }
   };
 
   template <int dim>
@@ -47,7 +60,8 @@ namespace seiche::sph
     unsigned int add_wall_body(DynamicBoundaryWall<dim> body, const std::vector<double> &densities,
                                double mass);
 
-    /// The fixed box (world frame) the particles must stay in; leaving it stops the run.
+    /// The fixed box (world frame) the particles must stay in: a fluid particle leaving it is
+    /// excluded (FluidParameters::max_excluded_fraction), a wall particle stops the run.
     void set_domain(const Point &lower, const Point &upper);
 
     /// Start at time t0: places the walls, sorts, evaluates the rates once.
@@ -90,7 +104,10 @@ namespace seiche::sph
     double density(std::size_t i) const { return rho[i]; }
     double pressure(std::size_t i) const { return eos.pressure(rho[i]); }
     double mass(std::size_t i) const { return m[i]; }
+    /// Mass of the fluid particles still in the run; with excluded_particles().mass it is the
+    /// initial fluid mass.
     double total_fluid_mass() const;
+    const ExcludedParticles &excluded_particles() const { return excluded; }
     /// Σ m v of the fluid and Σ m a (a with gravity) at the latest evaluation.
     Point fluid_momentum() const;
     Point fluid_momentum_rate() const;
@@ -123,6 +140,8 @@ namespace seiche::sph
     void   record_wrenches(double time, double dt);
     double stable_time_step() const;
     void   check_state() const;
+    void   exclude_particles();
+    void   check_excluded_fraction() const;
 
     FluidParameters     prm;
     TaitEquationOfState eos;
@@ -153,5 +172,8 @@ namespace seiche::sph
     unsigned long steps        = 0;
     std::uint64_t interactions = 0;
     bool          initialized  = false;
+
+    ExcludedParticles excluded;
+    double            initial_fluid_mass = 0;
   };
 } // namespace seiche::sph

@@ -54,14 +54,21 @@ namespace seiche::app::sph_scene
     prm.declare_entry("Cells per support", "1", Integer(1, 2),
                       "Neighbour cells per kernel support 2h: 1 (3^dim block) or 2 (5^dim).");
     prm.declare_entry("Minimum density ratio", "0.7", Double(),
-                      "Stability guard: stop when a fluid density falls below this * rho0.");
+                      "Stability guard: exclude a fluid particle whose density falls below "
+                      "this * rho0.");
     prm.declare_entry("Maximum density ratio", "1.3", Double(),
-                      "Stability guard: stop when a fluid density exceeds this * rho0.");
+                      "Stability guard: exclude a fluid particle whose density exceeds this * "
+                      "rho0.");
     prm.declare_entry("Minimum time step fraction", "1e-3", Double(),
                       "Stability guard: stop when dt < this * CFL h / c0.");
     prm.declare_entry("Penetration tolerance", "0.5", Double(),
                       "Stability guard: stop when a fluid particle is this many dx beyond a "
                       "wall's inner face.");
+    prm.declare_entry("Maximum excluded fraction", "0.01", Double(),
+                      "Fluid particles whose density leaves the band above or that leave the "
+                      "domain are excluded from the run and counted (DualSPHysics RhopOut, "
+                      "PosOut); stop when the excluded mass exceeds this fraction of the fluid "
+                      "mass. 0 stops at the first one.");
     prm.leave_subsection();
   }
 
@@ -110,6 +117,7 @@ namespace seiche::app::sph_scene
     p.max_density_ratio      = prm.get_double("Maximum density ratio");
     p.min_time_step_fraction = prm.get_double("Minimum time step fraction");
     p.penetration_tolerance  = prm.get_double("Penetration tolerance");
+    p.max_excluded_fraction  = prm.get_double("Maximum excluded fraction");
     prm.leave_subsection();
     try
       {
@@ -192,7 +200,8 @@ namespace seiche::app::sph_scene
     const auto          start = std::chrono::steady_clock::now();
     try
       {
-        long vtu_count = 0;
+        long        vtu_count             = 0;
+        std::size_t next_exclusion_report = 1;
         for (long k = 0; k <= n_samples; ++k)
           {
             const double t = k * output.probe_interval;
@@ -205,6 +214,19 @@ namespace seiche::app::sph_scene
                 name << "particles_" << std::setw(5) << std::setfill('0') << vtu_count++ << ".vtu";
                 write_particles(sph, particle_dir / name.str());
                 pvd->add(t, particle_dir / name.str());
+              }
+            const std::size_t excluded = sph.excluded_particles().count();
+            if (excluded >= next_exclusion_report)
+              {
+                // A log line at 1, 2, 4, 8, ... excluded particles.
+                const auto &ex = sph.excluded_particles();
+                std::cerr << "\nt = " << ex.last_time << " s: " << excluded
+                          << " fluid particle(s) excluded so far (" << ex.density
+                          << " density, " << ex.domain << " domain; "
+                          << 100. * ex.mass / (ex.mass + sph.total_fluid_mass())
+                          << " % of the fluid mass); latest: " << ex.last_reason << std::endl;
+                while (next_exclusion_report <= excluded)
+                  next_exclusion_report *= 2;
               }
             progress.update(sph.time(), sph.n_steps(), sph.last_time_step());
           }
@@ -240,6 +262,16 @@ namespace seiche::app::sph_scene
     j["particle_spacing_m"]  = sph.parameters().particle_spacing;
     j["smoothing_length_m"]  = sph.smoothing_length();
     j["speed_of_sound_m_s"]  = sph.parameters().speed_of_sound;
+    // Excluded particles (DualSPHysics RhopOut, PosOut) and their share of the fluid mass:
+    // fluid_mass_in_run + excluded = initial fluid mass.
+    const sph::ExcludedParticles &ex      = sph.excluded_particles();
+    const double                  breadth = dim == 2 ? sph.parameters().breadth : 1.;
+    j["n_excluded_particles"]             = ex.count();
+    j["n_excluded_density"]               = ex.density;
+    j["n_excluded_domain"]                = ex.domain;
+    j["excluded_mass_kg"]                 = ex.mass * breadth;
+    j["excluded_mass_fraction"]           = ex.mass / (ex.mass + sph.total_fluid_mass());
+    j["fluid_mass_in_run_kg"]             = sph.total_fluid_mass() * breadth;
     j["status"]              = loop.completed ? "completed" : "stopped";
     if (!loop.completed)
       {

@@ -1,0 +1,68 @@
+// Particle exclusion (DualSPHysics "particles excluded", RhopOut/PosOut): a fluid particle that
+// leaves the domain box is removed from the run and counted, and its mass stays in the books
+// (mass in the run + excluded mass = initial mass, exactly); with a zero limit the first such
+// particle stops the run with the time and the reason.
+#include <seiche/sph/tank_particles.h>
+#include <seiche/sph/weakly_compressible_sph.h>
+
+#include <gtest/gtest.h>
+
+using namespace seiche::sph;
+
+namespace
+{
+  // Still water in a small tank plus one lone fluid particle below it (the tank has no
+  // containment box, so only the domain guard sees it), 4 cm above the domain's floor.
+  std::unique_ptr<WeaklyCompressibleSPH<2>> tank_with_a_falling_particle(const double limit)
+  {
+    FluidParameters prm;
+    prm.particle_spacing      = 0.02;
+    prm.speed_of_sound        = 10.;
+    prm.max_excluded_fraction = limit;
+    RectangularTank tank;
+    tank.length = 0.2;
+    tank.height = 0.2;
+    auto particles = generate_tank_particles<2>(tank, prm, 0.1);
+    particles.fluid_positions.emplace_back(0., -0.16);
+    particles.fluid_densities.push_back(prm.reference_density);
+    auto sph = std::make_unique<WeaklyCompressibleSPH<2>>(prm);
+    sph->add_fluid(particles.fluid_positions, particles.fluid_densities, particles.particle_mass);
+    sph->add_wall_body(DynamicBoundaryWall<2>("tank", particles.wall_positions, RigidBodyState()),
+                       particles.wall_densities, particles.particle_mass);
+    sph->set_domain(Eigen::Vector2d(-0.2, -0.2), Eigen::Vector2d(0.2, 0.4));
+    sph->initialize(0.);
+    return sph;
+  }
+} // namespace
+
+TEST(ParticleExclusion, LeavingTheDomainIsCountedAndMassAccountedFor)
+{
+  auto              sph   = tank_with_a_falling_particle(0.05);
+  const double      mass0 = sph->total_fluid_mass();
+  const std::size_t n0    = sph->n_fluid_particles();
+  sph->advance_to(0.2); // the particle falls 4 cm in 0.09 s
+  const ExcludedParticles &ex = sph->excluded_particles();
+  EXPECT_EQ(ex.domain, 1u);
+  EXPECT_EQ(ex.density, 0u);
+  EXPECT_EQ(sph->n_fluid_particles(), n0 - 1);
+  EXPECT_DOUBLE_EQ(sph->total_fluid_mass() + ex.mass, mass0);
+  EXPECT_NE(ex.last_reason.find("left the domain"), std::string::npos) << ex.last_reason;
+  EXPECT_GT(ex.last_time, 0.05);
+}
+
+TEST(ParticleExclusion, ZeroLimitStopsAtTheFirstExcludedParticle)
+{
+  auto sph = tank_with_a_falling_particle(0.);
+  try
+    {
+      sph->advance_to(0.2);
+      FAIL() << "the run should have stopped";
+    }
+  catch (const SimulationStopped &stop)
+    {
+      EXPECT_GT(stop.time, 0.05);
+      EXPECT_LT(stop.time, 0.2);
+      EXPECT_NE(stop.reason.find("excluded"), std::string::npos) << stop.reason;
+      EXPECT_NE(stop.reason.find("leaving the domain"), std::string::npos) << stop.reason;
+    }
+}
