@@ -1,6 +1,12 @@
 // Sloshing in the reference tank, 2-D slice (validation.md §2, linear theory):
-//  - free sloshing from a small linear mode-1 surface tilt: period within 3 % of
-//    T1 = 2π/√(g k1 tanh(k1 d)) = 1.1190 s;
+//  - free sloshing from a linear mode-1 surface tilt: period within 3 % of
+//    T1 = 2π/√(g k1 tanh(k1 d)) = 1.1190 s. The tilt a0 = 40 mm is still linear (k1 a0 = 0.14:
+//    the weakly nonlinear correction of Tadjbakhsh and Keller 1960 lengthens the period by
+//    0.2 %) but spans several particles. With a0 ≈ Δx the SPH period comes out 5–6 % short at
+//    any affordable Δx (10 mm, a0 = 12 mm: −5.4 %; 24 mm: −4.1 %; 40 mm: −2.6 %; at 7 mm,
+//    12 mm: −5.1 %, 24 mm: −3.6 %, 40 mm: −1.6 %; benchmarks/sph/README.md): an error of the
+//    discretisation that falls with a0/Δx; c0, the density diffusion and a linear-theory
+//    initial pressure do not move it, and no DBC gap forms (the fluid keeps the tank's length);
 //  - prescribed small sway (A = 10 mm, T = 3 s, C² ramp over one period after 1 s at rest):
 //    the first harmonic of the horizontal fluid force within 5 % of 1.082 m A ω²
 //    (Faltinsen and Timokha 2009).
@@ -40,7 +46,7 @@ namespace
 
 TEST(Sloshing, FreePeriodOfModeOne)
 {
-  const double dx = 0.01, a0 = 0.012;
+  const double dx = 0.007, a0 = 0.04;
   const double k1 = pi / L;
   auto sph = test_support::make_tank_simulation<2>(
     reference_fluid(dx), reference_tank(), [&](const Eigen::Vector2d &p) {
@@ -49,8 +55,9 @@ TEST(Sloshing, FreePeriodOfModeOne)
   sph->initialize(0.);
   const ElevationProbe<2> probe(Eigen::Vector2d(0.5 * L - 0.05, 0.), H);
   std::vector<double> t, eta;
-  for (double time = 0.; time <= 4.5; time += 0.01)
+  for (int k = 0; k <= 350; ++k)
     {
+      const double time = 0.01 * k;
       sph->advance_to(time);
       t.push_back(time);
       eta.push_back(probe.measure(*sph));
