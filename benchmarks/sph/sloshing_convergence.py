@@ -8,6 +8,7 @@ force amplitude on the tank and the wall time of each run.
 Filters as in the paper (validation.md §1): pressure band-pass 0.001-300 Hz, force 0.005-4 Hz,
 2nd-order Butterworth, zero phase (sosfiltfilt), on the 1 kHz probe series. No analytic value
 exists at resonance: differences are stated against the finest spacing run.
+A completed run already in OUTPUT_DIR/dx_DX is reused.
 Writes OUTPUT_DIR/sloshing_convergence.csv and prints a Markdown table."""
 import csv, json, os, re, subprocess, sys
 import numpy as np
@@ -30,9 +31,11 @@ for dx in spacings:
     prm = re.sub(r'set Particle output interval\s*=.*', 'set Particle output interval = 0', prm)
     with open(run + '.prm', 'w') as f:
         f.write(prm)
-    with open(run + '.log', 'w') as log:
-        subprocess.run([binary, run + '.prm', '--output', run, '--overwrite'], stdout=log,
-                       stderr=subprocess.STDOUT)
+    done = os.path.join(run, 'summary.json')
+    if not (os.path.exists(done) and json.load(open(done)).get('status') == 'completed'):
+        with open(run + '.log', 'w') as log:
+            subprocess.run([binary, run + '.prm', '--output', run, '--overwrite'], stdout=log,
+                           stderr=subprocess.STDOUT)
     s = json.load(open(os.path.join(run, 'summary.json')))
     p = np.genfromtxt(os.path.join(run, 'probes.csv'), delimiter=',', names=True)
     F = np.genfromtxt(os.path.join(run, 'tank_force.csv'), delimiter=',', names=True)
