@@ -4,7 +4,8 @@
 // collapse, excluded particles below the limit); the fluid mass in the run plus the excluded
 // mass is the initial mass (exclusions accounted for); no fluid particle is ever found beyond a
 // wall (checked independently of the guard at every sample, in the tank frame); the fluid speed
-// stays bounded by an energy argument.
+// stays bounded by an energy argument. SEICHE_STRESS_PERIODS=n runs n periods instead of 100
+// (a quick look; the test as registered runs 100).
 #include <seiche/sph/prescribed_sway.h>
 
 #include <gtest/gtest.h>
