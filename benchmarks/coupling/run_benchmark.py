@@ -1,73 +1,123 @@
 #!/usr/bin/python3
 """Run time against error of the coupled 2-D scene (issue 6): the main scene at several particle
-spacings, multibody steps and exchange intervals; per run the peak mean(F1, F3) axial force, the
-P1 peak, the peak hot-spot von Mises and the wall time, written as benchmark.csv and
-benchmark.md in the output folder, with each figure's change against the finest run of its
-series.
+spacings Δx, multibody steps Δt_mbd (window = step) and exchange intervals H (at the default
+Δt_mbd); per run the peak mean(F1, F3) axial force, the P1 peak, the peak hot-spot von Mises,
+the fluid run's wall time and the load average when it started, written after every run as
+benchmark.csv and benchmark.md in the output folder, with each figure's change against the
+finest run of its series. Runs whose summary.json exists for the same case.prm are reused, so
+an interrupted series resumes. The solid comparison and the band's companions are off.
 
 Usage: /usr/bin/python3 benchmarks/coupling/run_benchmark.py SEICHE OUT_DIR [--periods N]
-       [--spacings 0.008,0.004,0.002] [--steps 1e-3,5e-4] [--intervals 1e-3,2e-3,5e-3]
-The 2 mm run costs about 64 times the 8 mm one (4× the particles, 2× the steps per dimension
-halving, 2-D): run it where there is time for it."""
+       [--spacings 0.016,0.008,0.004] [--steps 1e-3,5e-4,2e-3] [--intervals 1e-3,2e-3,5e-3]
+       [--cells rigid|superelement] [--superelement FILE] [--prm prm/platform_fluid.prm]
+The 2-D cost grows as Δx⁻³ (particles Δx⁻², SPH steps Δx⁻¹): 8 mm costs about 8× the 16 mm run,
+4 mm about 64×."""
 import argparse
 import csv
 import json
+import os
 import re
 import subprocess
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
+KEYS = ["case", "series", "Particle spacing", "Multibody time step", "Exchange interval",
+        "Periods", "n_particles", "simulated_s", "peak_mean_F1_F3_N", "P1_peak_Pa",
+        "peak_von_mises_Pa", "change_mean_F1_F3", "change_P1", "change_von_mises",
+        "fluid_wall_time_s", "load_average"]
 
 
-def run_case(seiche, out, name, changes):
-    text = (ROOT / "prm" / "platform_fluid.prm").read_text()
+def run_case(a, base, name, series, changes):
+    text = base
     for entry, value in changes.items():
         text, n = re.subn(rf"(set {re.escape(entry)}\s*=).*", rf"\g<1> {value}", text, count=1)
         if n != 1:
-            raise SystemExit(f"entry {entry} not found in platform_fluid.prm")
-    case = out / name
+            raise SystemExit(f"entry {entry} not found in {a.prm}")
+    case = a.out / name
     case.mkdir(parents=True, exist_ok=True)
     prm = case / "case.prm"
-    prm.write_text(text)
-    subprocess.run([seiche, str(prm), "--output", str(case / "run"), "--overwrite"], check=True,
-                   stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
-    s = json.loads((case / "run" / "summary.json").read_text())
-    return {"case": name, **{k: v for k, v in changes.items()},
+    summary = case / "run" / "summary.json"
+    load = os.getloadavg()[0]
+    if not (summary.exists() and prm.exists() and prm.read_text() == text):
+        prm.write_text(text)
+        with open(case / "log.txt", "w") as log:
+            subprocess.run([a.seiche, str(prm), "--output", str(case / "run"), "--overwrite"],
+                           check=True, stdin=subprocess.DEVNULL, stdout=log, stderr=log)
+        (case / "load_average.txt").write_text(f"{load:.2f}\n")
+    else:
+        load = float((case / "load_average.txt").read_text()) if (case / "load_average.txt").exists() else float("nan")
+    s = json.loads(summary.read_text())
+    return {"case": name, "series": series, **changes,
+            "simulated_s": s["motion_start_s"] + (float(changes["Periods"]) + 1) * s["period_s"],
             "peak_mean_F1_F3_N": s["peak_mean_F1_F3_N"], "P1_peak_Pa": s["P1_peak_Pa"],
             "peak_von_mises_Pa": s["peak_von_mises_fluid_Pa"],
-            "fluid_wall_time_s": s["fluid_wall_time_s"], "n_particles": s["n_particles"]}
+            "fluid_wall_time_s": s["fluid_wall_time_s"], "n_particles": s["n_particles"],
+            "load_average": f"{load:.1f}"}
+
+
+def finest_key(series):
+    return {"dx": "Particle spacing", "dt": "Multibody time step", "H": "Exchange interval"}[series]
+
+
+def write_tables(out, rows):
+    for series in {r["series"] for r in rows}:
+        group = [r for r in rows if r["series"] == series]
+        ref = min(group, key=lambda r: float(r[finest_key(series)]))
+        for r in group:
+            for key, col in [("peak_mean_F1_F3_N", "change_mean_F1_F3"), ("P1_peak_Pa", "change_P1"),
+                             ("peak_von_mises_Pa", "change_von_mises")]:
+                r[col] = f"{r[key] / ref[key] - 1:+.4f}"
+    with open(out / "benchmark.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=KEYS, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+
+    def fmt(v):
+        return f"{v:.4g}" if isinstance(v, float) else str(v)
+    lines = ["| " + " | ".join(KEYS) + " |", "|" + "---|" * len(KEYS)]
+    lines += ["| " + " | ".join(fmt(r.get(k, "")) for k in KEYS) + " |" for r in rows]
+    (out / "benchmark.md").write_text("\n".join(lines) + "\n")
+    return lines
 
 
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("seiche")
     p.add_argument("out", type=Path)
+    p.add_argument("--prm", type=Path, default=ROOT / "prm" / "platform_fluid.prm")
     p.add_argument("--periods", default="5")
-    p.add_argument("--spacings", default="0.008,0.004,0.002")
-    p.add_argument("--steps", default="1e-3,5e-4")
+    p.add_argument("--spacings", default="0.016,0.008,0.004")
+    p.add_argument("--steps", default="1e-3,5e-4,2e-3")
     p.add_argument("--intervals", default="1e-3,2e-3,5e-3")
+    p.add_argument("--cells", default="rigid", choices=["rigid", "superelement"])
+    p.add_argument("--superelement", default="", help="absolute path of the superelement file")
     a = p.parse_args()
+    a.out.mkdir(parents=True, exist_ok=True)
+    base = a.prm.read_text()
     common = {"Periods": a.periods, "Particle output interval": "0", "Rig VTU interval": "0",
-              "Solid filler comparison": "false"}
+              "Solid filler comparison": "false", "Band spacing ratio": "0",
+              "Band time step ratio": "0", "Band time step spacing": "run", "Model": a.cells}
+    if a.cells == "superelement":
+        common["Superelement file"] = str(Path(a.superelement).resolve())
+    dx0 = re.search(r"set Particle spacing\s*=\s*(\S+)", base).group(1)
+    cases = [("dx", {"Particle spacing": dx}) for dx in a.spacings.split(",") if dx]
+    cases += [("dt", {"Particle spacing": dx0, "Multibody time step": dt, "Exchange interval": dt})
+              for dt in a.steps.split(",") if dt]
+    cases += [("H", {"Particle spacing": dx0, "Multibody time step": "1e-3", "Exchange interval": h})
+              for h in a.intervals.split(",") if h]
     rows = []
-    for dx in a.spacings.split(","):
-        rows.append(run_case(a.seiche, a.out, f"dx_{dx}", {**common, "Particle spacing": dx}))
-    for dt in a.steps.split(","):
-        rows.append(run_case(a.seiche, a.out, f"dt_{dt}",
-                             {**common, "Multibody time step": dt, "Exchange interval": dt}))
-    for h in a.intervals.split(","):
-        rows.append(run_case(a.seiche, a.out, f"H_{h}", {**common, "Exchange interval": h}))
-    keys = ["case", "Particle spacing", "Multibody time step", "Exchange interval",
-            "n_particles", "peak_mean_F1_F3_N", "P1_peak_Pa", "peak_von_mises_Pa",
-            "fluid_wall_time_s"]
-    with open(a.out / "benchmark.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
-    lines = ["| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
-    lines += ["| " + " | ".join(str(r.get(k, "")) for k in keys) + " |" for r in rows]
-    (a.out / "benchmark.md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    for series, changes in cases:
+        full = {**common, "Multibody time step": "1e-3", "Exchange interval": "1e-3", **changes}
+        # One folder per parameter set: a run shared by two series is run once.
+        name = (f"dx{full['Particle spacing']}_dt{full['Multibody time step']}"
+                f"_H{full['Exchange interval']}_T{a.periods}")
+        try:
+            rows.append(run_case(a, base, name, series, full))
+        except subprocess.CalledProcessError as e:
+            print(f"{name}: failed ({e}); see {a.out / name / 'log.txt'}")
+            continue
+        lines = write_tables(a.out, rows)
+        print(lines[-1], flush=True)
 
 
 if __name__ == "__main__":

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include "../app/run_seiche.h"
 
 using namespace seiche;
@@ -58,7 +60,9 @@ TEST(CouplingBadInput, SceneRefusesBeforeAnyWork)
 {
   const auto dir  = seiche::testing::fresh_directory("coupling_bad_input");
   const auto prm  = seiche::testing::source_dir() / "prm" / "platform_fluid.prm";
-  const std::string base = seiche::testing::read_text(prm);
+  // Rigid cells: the default superelement file need not exist for these checks.
+  const std::string base = std::regex_replace(seiche::testing::read_text(prm),
+                                              std::regex("set Model +=[^\n]*"), "set Model = rigid");
   ASSERT_FALSE(base.empty());
   const auto run_with = [&](const std::string &name, const std::string &text) {
     const auto file = dir / (name + ".prm");
@@ -81,6 +85,13 @@ TEST(CouplingBadInput, SceneRefusesBeforeAnyWork)
   EXPECT_NE(interval.exit_code, 0);
   EXPECT_NE(interval.output.find("Coupling/Exchange interval"), std::string::npos) << interval.output;
 
+  // A band companion too coarse for the tank: Δx 16 mm × 10 = 0.16 m leaves 3 particles
+  // across the 0.535 m height (at least 4 needed).
+  const auto band = run_with("band", replace(base, "set Band spacing ratio     = 1.5",
+                                             "set Band spacing ratio     = 10"));
+  EXPECT_NE(band.exit_code, 0);
+  EXPECT_NE(band.output.find("Assessment/Band spacing ratio"), std::string::npos) << band.output;
+
   // The whole Fluid section left out.
   std::string no_fluid = base;
   const auto  begin    = no_fluid.find("subsection Fluid");
@@ -91,6 +102,6 @@ TEST(CouplingBadInput, SceneRefusesBeforeAnyWork)
   EXPECT_NE(missing.exit_code, 0);
   EXPECT_NE(missing.output.find("subsection 'Fluid'"), std::string::npos) << missing.output;
 
-  for (const char *name : {"domain", "interval", "missing"})
+  for (const char *name : {"domain", "interval", "band", "missing"})
     EXPECT_FALSE(std::filesystem::exists(dir / name / "summary.json")) << name;
 }

@@ -28,6 +28,14 @@ TEST(PlatformFluidScene, CoarseRunRatioAboveOneAndPeakNearMaximumAcceleration)
   set("set Periods      = 5", "set Periods      = 2");
   set("set Particle output interval = 0.05", "set Particle output interval = 0");
   set("set Rig VTU interval         = 0.05", "set Rig VTU interval         = 0");
+  // Rigid cells (influence factors) and no band companions keep the test short: the
+  // superelement's cells are the scene's default but need the 5-minute reduction first.
+  prm = std::regex_replace(prm, std::regex("set Model +=[^\n]*"), "set Model = rigid");
+  prm = std::regex_replace(prm, std::regex("set Band spacing ratio +=[^\n]*"), "set Band spacing ratio = 0");
+  prm = std::regex_replace(prm, std::regex("set Band time step ratio +=[^\n]*"),
+                           "set Band time step ratio = 0");
+  prm = std::regex_replace(prm, std::regex("set Band time step spacing +=[^\n]*"),
+                           "set Band time step spacing = run");
   st::write_text(dir / "coarse.prm", prm);
   const auto run = st::run_seiche((dir / "coarse.prm").string() + " --output " + (dir / "out").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;

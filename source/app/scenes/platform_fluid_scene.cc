@@ -5,8 +5,9 @@
 // are recorded. The same rig with the solid filler (the paper's "solid" case) runs in the same
 // scene with the same parameters, and the two are compared in the safety assessment:
 // utilisation of yield and ultimate against the required safety factor, the cells' ratings,
-// the bolts (simplified VDI 2230), fatigue (ASTM E1049 rainflow, Miner) and an optional
-// resolution band from extra runs.
+// the bolts (simplified VDI 2230), fatigue (ASTM E1049 rainflow, Miner) and the uncertainty
+// band: the change of the peak stress against a companion run at a coarser Δx and one at
+// another Δt_mbd.
 #include "platform_parameters.h"
 
 #include <seiche/app/parameter_parsing.h>
@@ -66,7 +67,10 @@ namespace seiche::app
       bool                       solid_comparison = true;
       assessment::BoltProperties bolt;
       assessment::SnCurve        sn;
-      std::vector<double>        band_spacings, band_time_steps;
+      /// Uncertainty band: companion Δx = ratio × Δx and Δt_mbd = ratio × Δt_mbd (0: none);
+      /// the Δt_mbd companion runs at the companion Δx when `band_time_step_at_companion`.
+      double                     band_spacing_ratio = 0, band_time_step_ratio = 0;
+      bool                       band_time_step_at_companion = false;
 
       double end_time() const { return rest + (ramp_periods + n_periods) * period; }
       double depth() const { return fill_ratio * tank.height; }
@@ -594,10 +598,16 @@ namespace seiche::app
       prm.enter_subsection("Assessment");
       prm.declare_entry("Solid filler comparison", "true", Bool(),
                         "Run the same rig with the solid filler and compare.");
-      prm.declare_entry("Band particle spacings", "", Anything(),
-                        "Extra runs for the uncertainty band: two Δx (m), finest first.");
-      prm.declare_entry("Band multibody time steps", "", Anything(),
-                        "Extra runs for the uncertainty band: two Δt_mbd (s), smallest first.");
+      prm.declare_entry("Band spacing ratio", "0", Double(0),
+                        "Uncertainty band: a companion run at Δx times this ratio (1.5: a "
+                        "coarser one); the band holds the change of the peak stress. 0: none.");
+      prm.declare_entry("Band time step ratio", "0", Double(0),
+                        "Uncertainty band: a companion run at Δt_mbd (and the exchange "
+                        "interval) times this ratio (2: doubled). 0: none.");
+      prm.declare_entry("Band time step spacing", "run", Selection("run|companion"),
+                        "Δx of the Δt_mbd companion and its reference: the run's own (a full-"
+                        "cost extra run), or the companion Δx (the Δt_mbd effect measured at "
+                        "the cheaper spacing, compared with the Δx companion).");
       prm.leave_subsection();
 
       prm.enter_subsection("Bolts");
@@ -625,11 +635,18 @@ namespace seiche::app
       prm.leave_subsection();
     }
 
-    std::vector<double> parse_list(const std::string &text, const std::string &entry)
+    /// The extra run of the uncertainty band: Δx, Δt_mbd and the exchange interval scaled.
+    Config band_companion(const Config &c, const bool spacing, const bool time_step)
     {
-      if (text.find_first_not_of(" \t") == std::string::npos)
-        return {};
-      return parse_numbers(text, entry, 2, 2);
+      Config v = c;
+      if (spacing)
+        v.fluid.particle_spacing *= c.band_spacing_ratio;
+      if (time_step)
+        {
+          v.coupling.multibody_time_step *= c.band_time_step_ratio;
+          v.coupling.exchange_interval *= c.band_time_step_ratio;
+        }
+      return v;
     }
 
     template <int dim>
@@ -695,14 +712,7 @@ namespace seiche::app
       c.rig.with_cargo  = false;
 
       prm.enter_subsection("Load cells");
-      if (prm.get("Model") == "superelement")
-        {
-          require(!prm.get("Superelement file").empty(), "Load cells/Superelement file",
-                  "a file for Model = superelement");
-          c.superelement_file = context.resolve(prm.get("Superelement file"));
-          require(std::filesystem::exists(c.superelement_file), "Load cells/Superelement file",
-                  "an existing file, not '" + c.superelement_file.string() + "'");
-        }
+      c.superelement_file = platform_scene::superelement_file(prm, context);
       c.rig.cell_damping_ratio = prm.get_double("Damping ratio");
       c.rig.cell_mass          = prm.get_double("Rigid cell mass");
       c.rig.cell_size = parse_eigen3(prm.get("Rigid cell size"), "Load cells/Rigid cell size");
@@ -778,9 +788,9 @@ namespace seiche::app
 
       prm.enter_subsection("Assessment");
       c.solid_comparison = prm.get_bool("Solid filler comparison");
-      c.band_spacings    = parse_list(prm.get("Band particle spacings"), "Assessment/Band particle spacings");
-      c.band_time_steps =
-        parse_list(prm.get("Band multibody time steps"), "Assessment/Band multibody time steps");
+      c.band_spacing_ratio          = prm.get_double("Band spacing ratio");
+      c.band_time_step_ratio        = prm.get_double("Band time step ratio");
+      c.band_time_step_at_companion = prm.get("Band time step spacing") == "companion";
       prm.leave_subsection();
 
       prm.enter_subsection("Bolts");
@@ -814,9 +824,55 @@ namespace seiche::app
       // The motion must be reachable, and the tank inside the fluid domain at every pose.
       const auto motion = make_motion(c);
       std::vector<sph::RigidBodyState> poses;
-      const double wall_thickness =
-        (c.tank.wall_layers > 0 ? c.tank.wall_layers : std::ceil(2. * h / c.fluid.particle_spacing - 1e-9)) *
-        c.fluid.particle_spacing;
+      const auto wall_of = [&](const Config &v) {
+        const double dx = v.fluid.particle_spacing;
+        return (v.tank.wall_layers > 0 ? v.tank.wall_layers :
+                                         std::ceil(2. * v.fluid.smoothing_length<dim>() / dx - 1e-9)) *
+               dx;
+      };
+      const double wall_thickness = wall_of(c);
+
+      // The band's companions must be valid runs too (checked here, before any work).
+      require(c.band_spacing_ratio == 0 || std::abs(c.band_spacing_ratio - 1) > 1e-6,
+              "Assessment/Band spacing ratio", "0 (no companion) or a ratio other than 1");
+      require(c.band_time_step_ratio == 0 || std::abs(c.band_time_step_ratio - 1) > 1e-6,
+              "Assessment/Band time step ratio", "0 (no companion) or a ratio other than 1");
+      require(!c.band_time_step_at_companion ||
+                (c.band_spacing_ratio > 0 && c.band_time_step_ratio > 0),
+              "Assessment/Band time step spacing",
+              "'run' unless both Band spacing ratio and Band time step ratio are given");
+      const Config spacing_companion = band_companion(c, true, false);
+      if (c.band_spacing_ratio > 0)
+        {
+          const Config &v  = spacing_companion;
+          const double  hv = v.fluid.smoothing_length<dim>();
+          try
+            {
+              v.tank.validate(v.fluid.particle_spacing, dim);
+              v.tank.require_inside({0.5 * v.tank.length - v.inset * hv, 0., v.p1_height},
+                                    "probe P1 at the companion spacing", dim);
+              v.tank.require_inside({0.5 * v.tank.length - v.p2_offset, 0., v.tank.height - v.inset * hv},
+                                    "probe P2 at the companion spacing", dim);
+            }
+          catch (const std::invalid_argument &e)
+            {
+              throw std::invalid_argument(std::string("Assessment/Band spacing ratio: ") + e.what());
+            }
+        }
+      if (c.band_time_step_ratio > 0)
+        {
+          const Config v = band_companion(c, false, true);
+          try
+            {
+              v.coupling.validate();
+            }
+          catch (const std::invalid_argument &e)
+            {
+              throw std::invalid_argument(std::string("Assessment/Band time step ratio: ") + e.what());
+            }
+          require(v.coupling.multibody_time_step <= 0.01 * c.period,
+                  "Assessment/Band time step ratio", "a companion Δt_mbd of at most T/100");
+        }
       for (double t = 0; t <= c.end_time(); t += std::min(0.01, 0.01 * c.period))
         {
           mbd::check_stroke(c.rig.platform.geometry,
@@ -835,7 +891,7 @@ namespace seiche::app
         }
       if (c.domain_text == "auto")
         {
-          const double    margin = 0.1 * c.tank.length + wall_thickness;
+          const double    margin = 0.1 * c.tank.length + std::max(wall_thickness, wall_of(spacing_companion));
           const Eigen::Vector3d lo(-0.5 * c.tank.length - c.amplitude - margin,
                                    -0.5 * c.tank.breadth - margin, -margin);
           const Eigen::Vector3d hi(0.5 * c.tank.length + c.amplitude + margin,
@@ -852,6 +908,9 @@ namespace seiche::app
         }
       coupling::require_tank_inside_domain(c.domain, c.tank, wall_thickness, dim, poses,
                                            "Coupling/Fluid domain");
+      if (c.band_spacing_ratio > 0)
+        coupling::require_tank_inside_domain(c.domain, c.tank, wall_of(spacing_companion), dim,
+                                             poses, "Coupling/Fluid domain (band companion Δx)");
       if (!c.superelement_file.empty())
         superelement = std::make_shared<io::SuperelementData>(
           io::read_superelement_file(c.superelement_file, io::FullField::read));
@@ -873,34 +932,57 @@ namespace seiche::app
           solid = run_solid_case(c, superelement, out / "solid");
         }
 
-      // Resolution band: the peak's change between the two finest Δx and the two smallest
-      // Δt_mbd, from extra runs without outputs.
-      std::vector<std::vector<std::string>> band_rows;
-      double                                band = -1;
-      const auto band_of = [&](const std::vector<double> &values, const bool spacing) {
-        std::array<double, 2> peaks{};
-        for (unsigned k = 0; k < 2; ++k)
-          {
-            Config v = c;
-            if (spacing)
-              v.fluid.particle_spacing = values[k];
-            else
-              {
-                v.coupling.multibody_time_step = values[k];
-                v.coupling.exchange_interval   = values[k];
-              }
-            const CaseResult r = run_fluid_case<dim>(v, superelement, std::nullopt);
-            peaks[k]           = r.peak_vm;
-            band_rows.push_back({spacing ? "Δx" : "Δt_mbd", format_number(values[k]) + (spacing ? " m" : " s"),
-                                 format_number(r.peak_vm / 1e6) + " MPa",
-                                 format_number(r.wall_time) + " s"});
-          }
-        band = std::max(band, std::abs(peaks[0] - peaks[1]) / peaks[0]);
+      // Uncertainty band (issue 6): the relative change of the peak von Mises between this run
+      // and a companion at a coarser Δx, plus its change between two Δt_mbd (the exchange
+      // interval scaled alike) at one Δx; the two are added (a conservative band for this run,
+      // the finest of each pair). Companion runs write no outputs.
+      struct BandRun
+      {
+        std::string what;
+        double      spacing, time_step, peak_vm, peak_mean_f13, wall_time;
       };
-      if (!c.band_spacings.empty())
-        band_of(c.band_spacings, true);
-      if (!c.band_time_steps.empty())
-        band_of(c.band_time_steps, false);
+      std::vector<BandRun> band_runs;
+      const auto companion = [&](const Config &v, const std::string &what) {
+        const CaseResult r = run_fluid_case<dim>(v, superelement, std::nullopt);
+        band_runs.push_back({what, v.fluid.particle_spacing, v.coupling.multibody_time_step,
+                             r.peak_vm, r.peak_mean_f13, r.wall_time});
+        return r.peak_vm;
+      };
+      double band = -1, band_spacing = -1, band_time_step = -1, band_wall = 0;
+      std::string band_text;
+      if (c.band_spacing_ratio > 0 || c.band_time_step_ratio > 0)
+        {
+          band_runs.push_back({"this run", c.fluid.particle_spacing, c.coupling.multibody_time_step,
+                               fluid.peak_vm, fluid.peak_mean_f13, fluid.wall_time});
+          std::vector<std::string> parts;
+          double spacing_peak = 0;
+          if (c.band_spacing_ratio > 0)
+            {
+              const Config v = band_companion(c, true, false);
+              spacing_peak   = companion(v, "Δx companion");
+              band_spacing   = std::abs(spacing_peak - fluid.peak_vm) / fluid.peak_vm;
+              parts.push_back("Δx " + format_number(c.fluid.particle_spacing * 1e3) + " vs " +
+                              format_number(v.fluid.particle_spacing * 1e3) + " mm: " +
+                              format_number(100 * band_spacing) + " %");
+            }
+          if (c.band_time_step_ratio > 0)
+            {
+              const bool   at_companion = c.band_time_step_at_companion;
+              const Config v            = band_companion(c, at_companion, true);
+              const double reference    = at_companion ? spacing_peak : fluid.peak_vm;
+              const double peak         = companion(v, "Δt_mbd companion");
+              band_time_step            = std::abs(peak - reference) / reference;
+              parts.push_back("Δt_mbd " + format_number(c.coupling.multibody_time_step * 1e3) +
+                              " vs " + format_number(v.coupling.multibody_time_step * 1e3) +
+                              " ms at Δx " + format_number(v.fluid.particle_spacing * 1e3) +
+                              " mm: " + format_number(100 * band_time_step) + " %");
+            }
+          band = std::max(band_spacing, 0.) + std::max(band_time_step, 0.);
+          for (std::size_t k = 1; k < band_runs.size(); ++k)
+            band_wall += band_runs[k].wall_time;
+          band_text = "change of the peak von Mises, " + parts.front() +
+                      (parts.size() > 1 ? "; " + parts.back() : std::string()) + " (added)";
+        }
 
       // Fatigue at the hot spot of the most-stressed cell, over the periodic part of the run.
       const auto cycles  = assessment::rainflow_count(fluid.signed_stress[fluid.peak_cell]);
@@ -919,9 +1001,11 @@ namespace seiche::app
       const double utilization = fluid.peak_vm / c.yield;
       const double utilization_ultimate = fluid.peak_vm / c.ultimate;
       const double safety               = c.yield / fluid.peak_vm;
+      // The verdict judges the band's upper edge, as the load-cell scene does with its mesh band.
+      const double safety_with_band = c.yield / (fluid.peak_vm * (1 + std::max(band, 0.)));
       const bool   cells_ok = fluid.peak_axial <= c.rated_capacity &&
                             fluid.peak_side <= c.side_load_limit * c.rated_capacity;
-      const bool stress_ok  = safety >= c.required_safety_factor;
+      const bool stress_ok  = safety_with_band >= c.required_safety_factor;
       const bool fatigue_ok = fatigue.endurance_ratio < 1;
       const std::string verdict =
         stress_ok && cells_ok && bolts_ok && fatigue_ok ? "safe" : "not safe";
@@ -970,7 +1054,19 @@ namespace seiche::app
       j["peak_mean_F1_F3_solid_N"] = solid ? nlohmann::json(solid->peak_mean_f13) : nlohmann::json(nullptr);
       j["P1_peak_Pa"]              = fluid.peak_p1;
       j["P2_peak_Pa"]              = fluid.peak_p2;
-      j["uncertainty_band"]        = band >= 0 ? nlohmann::json(band) : nlohmann::json(nullptr);
+      const auto or_null = [](const double v) { return v >= 0 ? nlohmann::json(v) : nlohmann::json(nullptr); };
+      j["uncertainty_band"]             = or_null(band);
+      j["uncertainty_band_compares"]    = band >= 0 ? nlohmann::json(band_text) : nlohmann::json(nullptr);
+      j["band_change_spacing"]          = or_null(band_spacing);
+      j["band_change_time_step"]        = or_null(band_time_step);
+      j["band_wall_time_s"]             = band_wall;
+      j["safety_factor_with_band"]      = safety_with_band;
+      nlohmann::json runs = nlohmann::json::array();
+      for (const BandRun &b : band_runs)
+        runs.push_back({{"run", b.what}, {"particle_spacing_m", b.spacing},
+                        {"multibody_time_step_s", b.time_step}, {"peak_von_mises_Pa", b.peak_vm},
+                        {"peak_mean_F1_F3_N", b.peak_mean_f13}, {"wall_time_s", b.wall_time}});
+      j["band_runs"] = runs;
       j["bolts_ok"]                = bolts_ok;
       j["cells_ok"]                = cells_ok;
       j["fluid_wall_time_s"]       = fluid.wall_time;
@@ -984,7 +1080,12 @@ namespace seiche::app
       io::MarkdownReport report;
       report.heading(1, std::string("Platform with fluid (") + (dim == 2 ? "2-D slice" : "3-D") +
                           ") and safety assessment");
-      report.paragraph("Verdict: **" + verdict + "**. The tank of water (fill " +
+      report.paragraph("Verdict: **" + verdict + "**" +
+                       (band >= 0 ? " (uncertainty band ±" + format_number(100 * band) + " % of the peak stress: " +
+                                      band_text + "; judged at the band's upper edge, safety factor " +
+                                      format_number(safety_with_band) + ")" :
+                                    std::string(" (no uncertainty band computed)")) +
+                       ". The tank of water (fill " +
                        format_number(c.fill_ratio) + ", " + format_number(fluid.fluid_mass) +
                        " kg) sways with A = " + format_number(c.amplitude) + " m, T = " +
                        format_number(c.period) + " s after " + format_number(c.rest) +
@@ -1008,7 +1109,8 @@ namespace seiche::app
         {"safety factor on yield (required)", format_number(safety) + " (" +
                                                 format_number(c.required_safety_factor) + ": " +
                                                 c.safety_rule + ")"},
-        {"uncertainty band (resolution)", band >= 0 ? format_number(band) : std::string("not computed")},
+        {"uncertainty band", band >= 0 ? format_number(band) + " (" + band_text + ")" : std::string("not computed")},
+        {"safety factor at the band's upper edge", format_number(safety_with_band)},
         {"stress model", j["stress_model"].get<std::string>()}};
       report.table({"quantity", "value"}, rows);
 
@@ -1047,10 +1149,19 @@ namespace seiche::app
                        "Miner sum against the S–N line (" + c.sn.source + "). Damage per hour " +
                        format_number(damage_per_hour) + "; largest amplitude / endurance limit " +
                        format_number(fatigue.endurance_ratio) + ".");
-      if (!band_rows.empty())
+      if (!band_runs.empty())
         {
-          report.heading(2, "Resolution band");
-          report.table({"parameter", "value", "peak von Mises", "wall time"}, band_rows);
+          report.heading(2, "Uncertainty band");
+          std::vector<std::vector<std::string>> band_rows;
+          for (const BandRun &b : band_runs)
+            band_rows.push_back({b.what, format_number(b.spacing * 1e3) + " mm",
+                                 format_number(b.time_step * 1e3) + " ms",
+                                 format_number(b.peak_vm / 1e6) + " MPa",
+                                 format_number(b.peak_mean_f13) + " N",
+                                 format_number(b.wall_time) + " s"});
+          report.table({"run", "Δx", "Δt_mbd", "peak von Mises",
+                        "peak mean(F1, F3)", "wall time"},
+                       band_rows);
         }
       report.paragraph("Files: loadcells.csv, hotspots.csv, probes.csv, tank_force.csv, "
                        "coupling.csv (window iterations and residual), particles.pvd, rig.pvd, "

@@ -16,6 +16,20 @@ namespace seiche::app::platform_scene
     return Eigen::Vector3d(a[0], a[1], a[2]);
   }
 
+  std::filesystem::path superelement_file(dealii::ParameterHandler &prm, const RunContext &context)
+  {
+    if (prm.get("Model") != "superelement")
+      return {};
+    require(!prm.get("Superelement file").empty(), "Load cells/Superelement file",
+            "a file for Model = superelement");
+    const std::filesystem::path file = context.resolve(prm.get("Superelement file"));
+    require(std::filesystem::exists(file), "Load cells/Superelement file",
+            "an existing file, not '" + file.string() +
+              "' (the load-cell reduction scene writes it: seiche prm/loadcell_reduction.prm, "
+              "or set Model = rigid)");
+    return file;
+  }
+
   void declare_platform_parameters(dealii::ParameterHandler &prm)
   {
     using dealii::Patterns::Anything;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <seiche/app/parameter_parsing.h>
+#include <seiche/app/scene.h>
 #include <seiche/mbd/stewart_platform.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -32,6 +33,11 @@ namespace seiche::app::platform_scene
 
   /// Declare subsection `Platform`: joint circles, home height, leg stroke, masses.
   void declare_platform_parameters(dealii::ParameterHandler &prm);
+
+  /// In subsection `Load cells`: the superelement file for `Model = superelement` (resolved
+  /// against the .prm's folder; it must exist, and the message says which scene writes it),
+  /// empty for rigid cells.
+  std::filesystem::path superelement_file(dealii::ParameterHandler &prm, const RunContext &context);
 
   /// Read and check subsection `Platform`.
   mbd::StewartPlatformParameters parse_platform_parameters(dealii::ParameterHandler &prm);

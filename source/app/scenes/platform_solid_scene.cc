@@ -205,15 +205,8 @@ namespace seiche::app
       prm.leave_subsection();
 
       prm.enter_subsection("Load cells");
-      c.flexible = prm.get("Model") == "superelement";
-      if (c.flexible)
-        {
-          require(!prm.get("Superelement file").empty(), "Load cells/Superelement file",
-                  "a file for Model = superelement");
-          c.superelement_file = context.resolve(prm.get("Superelement file"));
-          require(std::filesystem::exists(c.superelement_file), "Load cells/Superelement file",
-                  "an existing file, not '" + c.superelement_file.string() + "'");
-        }
+      c.superelement_file = platform_scene::superelement_file(prm, context);
+      c.flexible          = !c.superelement_file.empty();
       c.rig.cell_damping_ratio = prm.get_double("Damping ratio");
       c.rig.cell_mass          = prm.get_double("Rigid cell mass");
       c.rig.cell_size = parse_eigen3(prm.get("Rigid cell size"), "Load cells/Rigid cell size");
