@@ -101,7 +101,9 @@ def main():
         common["Superelement file"] = str(Path(a.superelement).resolve())
     dx0 = re.search(r"set Particle spacing\s*=\s*(\S+)", base).group(1)
     cases = [("dx", {"Particle spacing": dx}) for dx in a.spacings.split(",") if dx]
-    cases += [("dt", {"Particle spacing": dx0, "Multibody time step": dt, "Exchange interval": dt})
+    # The probe rows cannot be closer than one multibody step (the peaks use every step).
+    cases += [("dt", {"Particle spacing": dx0, "Multibody time step": dt, "Exchange interval": dt,
+                      **({"Probe interval": dt} if float(dt) > 1e-3 else {})})
               for dt in a.steps.split(",") if dt]
     cases += [("H", {"Particle spacing": dx0, "Multibody time step": "1e-3", "Exchange interval": h})
               for h in a.intervals.split(",") if h]
