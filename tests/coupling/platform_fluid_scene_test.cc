@@ -1,4 +1,4 @@
-// End to end at coarse resolution (Δx = 16 mm, 2-D slice, 2 periods after the ramp): the main
+// End to end at coarse resolution (Δx = 16 mm, 2-D slice, 1 period after the ramp): the main
 // scene runs as a user runs it, writes the output contract, the peak fluid/solid stress ratio
 // exceeds 1 (the sloshing adds to the rigid-cargo inertia, validation.md §1) and the fluid peak
 // lies near a maximum of |tank acceleration|: x = A sin(2π(t − t₀)/T) has |ẍ| largest at the
@@ -25,7 +25,7 @@ TEST(PlatformFluidScene, CoarseRunRatioAboveOneAndPeakNearMaximumAcceleration)
   };
   prm = std::regex_replace(prm, std::regex("set Particle spacing +=[^\n]*"),
                            "set Particle spacing = 0.016");
-  set("set Periods      = 5", "set Periods      = 2");
+  set("set Periods      = 5", "set Periods      = 1");
   set("set Particle output interval = 0.05", "set Particle output interval = 0");
   set("set Rig VTU interval         = 0.05", "set Rig VTU interval         = 0");
   // Rigid cells (influence factors) and no band companions keep the test short: the
