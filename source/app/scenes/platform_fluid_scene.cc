@@ -114,6 +114,7 @@ namespace seiche::app
       std::size_t                          n_particles = 0;
       unsigned long                        sph_steps = 0;
       double                               fluid_mass = 0, supported_mass = 0;
+      sph::ExcludedParticles               excluded; ///< masses whole-tank (× B in 2-D)
       sph::Wrench                          hydrostatic;
     };
 
@@ -480,6 +481,13 @@ namespace seiche::app
       r.hydrostatic    = hydrostatic;
       r.supported_mass = rig.supported_mass();
       r.fluid_mass     = fluid.total_fluid_mass() * (dim == 2 ? c.fluid.breadth : 1.);
+      r.excluded       = fluid.excluded_particles();
+      r.excluded.mass *= dim == 2 ? c.fluid.breadth : 1.;
+      if (r.excluded.count() > 0)
+        std::cout << "  " << r.excluded.count() << " fluid particle(s) excluded ("
+                  << r.excluded.density << " density, " << r.excluded.domain << " domain), "
+                  << r.excluded.mass << " kg; latest at t = " << r.excluded.last_time
+                  << " s: " << r.excluded.last_reason << std::endl;
       r.static_axial   = -0.25 * (rig.supported_mass() - hydrostatic.force.z() / 9.81) * 9.81;
       r.max_residual   = driver.max_residual();
       r.windows        = driver.n_windows();
@@ -1046,6 +1054,10 @@ namespace seiche::app
       j["n_particles"]             = fluid.n_particles;
       j["sph_steps"]               = fluid.sph_steps;
       j["fluid_mass_kg"]           = fluid.fluid_mass;
+      // Particles removed from the run (sph::ExcludedParticles), whole-tank mass.
+      j["n_excluded_particles"]    = fluid.excluded.count();
+      j["excluded_mass_kg"]        = fluid.excluded.mass;
+      j["excluded_mass_fraction"]  = fluid.excluded.mass / (fluid.excluded.mass + fluid.fluid_mass);
       j["hydrostatic_force_z_N"]   = fluid.hydrostatic.force.z();
       j["static_axial_force_N"]    = fluid.static_axial;
       j["peak_axial_force_N"]      = fluid.peak_axial;
@@ -1095,6 +1107,12 @@ namespace seiche::app
                        format_number(c.coupling.exchange_interval) + " s, lag " +
                        format_number(c.coupling.lag()) + " s; largest window residual " +
                        format_number(fluid.max_residual) + ".");
+      if (fluid.excluded.count() > 0)
+        report.paragraph(std::to_string(fluid.excluded.count()) +
+                         " fluid particle(s) left the density band or the domain and were "
+                         "excluded from the run (" + format_number(fluid.excluded.mass) +
+                         " kg; latest at t = " + format_number(fluid.excluded.last_time) +
+                         " s: " + fluid.excluded.last_reason + ").");
       std::vector<std::vector<std::string>> rows = {
         {"peak von Mises, fluid", format_number(fluid.peak_vm / 1e6) + " MPa (" +
                                     mbd::PlatformRig::cell_names[fluid.peak_cell] + ", t/T = " +
