@@ -6,7 +6,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace seiche::testing
 {
@@ -51,6 +54,16 @@ namespace seiche::testing
   {
     std::ifstream in(path);
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+
+  /// The .prm text with each `set <name> = ...` line (any indentation) given a new value.
+  inline std::string
+  with_settings(std::string prm, const std::vector<std::pair<std::string, std::string>> &settings)
+  {
+    for (const auto &[name, value] : settings)
+      prm = std::regex_replace(prm, std::regex("set " + name + " *=.*"),
+                               "set " + name + " = " + value);
+    return prm;
   }
 
   /// A fresh, empty folder for one test.
