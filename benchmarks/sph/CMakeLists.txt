@@ -9,6 +9,8 @@ foreach(program sph_throughput sph_dam_break_convergence sph_stability_sweep sph
     sph_free_sloshing_period)
   add_executable(${program} ${program}.cc)
   target_link_libraries(${program} PRIVATE seiche_sph seiche_io)
+  # The published references the tests use (tests/sph/sph_references.h).
+  target_include_directories(${program} PRIVATE ${PROJECT_SOURCE_DIR}/tests/sph)
 endforeach()
 
 # The sph library again with the pair arithmetic in double, for the accuracy and speed
@@ -25,4 +27,5 @@ target_link_libraries(seiche_sph_double_pairs PUBLIC Eigen3::Eigen OpenMP::OpenM
 foreach(program sph_throughput sph_pair_precision)
   add_executable(${program}_double ${program}.cc)
   target_link_libraries(${program}_double PRIVATE seiche_sph_double_pairs)
+  target_include_directories(${program}_double PRIVATE ${PROJECT_SOURCE_DIR}/tests/sph)
 endforeach()

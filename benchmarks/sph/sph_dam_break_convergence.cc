@@ -6,6 +6,8 @@
 #include <seiche/sph/tank_particles.h>
 #include <seiche/sph/weakly_compressible_sph.h>
 
+#include "sph_references.h"
+
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -17,11 +19,8 @@ int main(int argc, char **argv)
   seiche::io::CsvWriter csv(argc > 1 ? argv[1] : "sph_dam_break_convergence.csv",
                             {"particles_per_side", "dx_m", "n_particles", "n_steps",
                              "wall_time_s", "mean_abs_front_error", "max_abs_front_error"});
-  const double a = 0.05715, g = 9.81;
-  const double T[] = {0.41, 0.84, 1.19, 1.43, 1.63, 1.83, 1.98, 2.20,
-                      2.32, 2.51, 2.65, 2.83, 2.98, 3.11, 3.33};
-  const double Z[] = {1.11, 1.22, 1.44, 1.67, 1.89, 2.11, 2.33, 2.56,
-                      2.78, 3.00, 3.22, 3.44, 3.67, 3.89, 4.11};
+  const double a = references::martin_moyce_column_width, g = 9.81;
+  const auto &T = references::martin_moyce_T, &Z = references::martin_moyce_Z;
   for (const double per_side : {20., 40., 80.})
     {
       FluidParameters prm;

@@ -11,6 +11,8 @@
 #include <seiche/sph/tank_particles.h>
 #include <seiche/sph/weakly_compressible_sph.h>
 
+#include "sph_references.h"
+
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -21,32 +23,6 @@ using namespace seiche::sph;
 namespace
 {
   constexpr double L = 0.874, H = 0.535, d = 0.75 * 0.535, g = 9.81;
-
-  // Period of the best-fitting a sin ωt + b cos ωt + c + e t (golden-section search on ω).
-  double fitted_period(const std::vector<double> &t, const std::vector<double> &eta)
-  {
-    const auto residual = [&](const double omega) {
-      Eigen::MatrixXd M(t.size(), 4);
-      Eigen::VectorXd y(t.size());
-      for (std::size_t i = 0; i < t.size(); ++i)
-        {
-          M.row(i) << std::sin(omega * t[i]), std::cos(omega * t[i]), 1., t[i];
-          y[i] = eta[i];
-        }
-      return (M * M.colPivHouseholderQr().solve(y) - y).squaredNorm();
-    };
-    const double golden = 0.5 * (std::sqrt(5.) - 1.);
-    double       lo = 0.8 * 2. * pi / 1.119, hi = 1.25 * 2. * pi / 1.119;
-    for (int it = 0; it < 60; ++it)
-      {
-        const double a = hi - golden * (hi - lo), b = lo + golden * (hi - lo);
-        if (residual(a) < residual(b))
-          hi = b;
-        else
-          lo = a;
-      }
-    return 2. * pi / (0.5 * (lo + hi));
-  }
 } // namespace
 
 int main(int argc, char **argv)
@@ -94,7 +70,8 @@ int main(int argc, char **argv)
         }
       const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double period = fitted_period(t, eta);
+      const double period =
+        references::fitted_period(t, eta, 0.8 * 2. * pi / 1.119, 1.25 * 2. * pi / 1.119);
       csv.add_row({dx, a0, a0 / dx, double(sph.n_particles()), double(sph.n_steps()), seconds,
                    period, period / T1 - 1.});
       std::cout << "dx = " << dx << " m, a0 = " << a0 << " m: period " << period << " s ("

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sph_references.h"
 #include "tank_setup.h"
 
 using namespace seiche::sph;
@@ -18,7 +19,7 @@ namespace
 {
   double mean_front_error(const double particles_per_side)
   {
-    const double a = 2.25 * 0.0254, g = 9.81;
+    const double a = references::martin_moyce_column_width, g = 9.81;
     FluidParameters prm;
     prm.particle_spacing = a / particles_per_side;
     prm.speed_of_sound   = 10. * std::sqrt(g * a);
@@ -30,10 +31,7 @@ namespace
       return p[0] < wall + a && p[1] < a;
     });
     sph->initialize(0.);
-    const double T[] = {0.41, 0.84, 1.19, 1.43, 1.63, 1.83, 1.98, 2.20,
-                        2.32, 2.51, 2.65, 2.83, 2.98, 3.11, 3.33};
-    const double Z[] = {1.11, 1.22, 1.44, 1.67, 1.89, 2.11, 2.33, 2.56,
-                        2.78, 3.00, 3.22, 3.44, 3.67, 3.89, 4.11};
+    const auto &T = references::martin_moyce_T, &Z = references::martin_moyce_Z;
     double error = 0;
     for (int k = 0; k < 15; ++k)
       {

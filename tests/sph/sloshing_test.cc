@@ -18,6 +18,7 @@
 
 #include <fstream>
 
+#include "sph_references.h"
 #include "tank_setup.h"
 
 using namespace seiche::sph;
@@ -63,29 +64,9 @@ TEST(Sloshing, FreePeriodOfModeOne)
       eta.push_back(probe.measure(*sph));
     }
   // Period of the best-fitting sinusoid with a linear trend (the surface still settles into
-  // the DBC gap at first), found by a golden-section search on the frequency.
-  const auto residual = [&](const double omega) {
-    Eigen::MatrixXd M(t.size(), 4);
-    Eigen::VectorXd y(t.size());
-    for (std::size_t i = 0; i < t.size(); ++i)
-      {
-        M.row(i) << std::sin(omega * t[i]), std::cos(omega * t[i]), 1., t[i];
-        y[i] = eta[i];
-      }
-    const Eigen::VectorXd c = M.colPivHouseholderQr().solve(y);
-    return (M * c - y).squaredNorm();
-  };
-  const double golden = 0.5 * (std::sqrt(5.) - 1.);
-  double       lo = 0.8 * 2. * pi / 1.119, hi = 1.25 * 2. * pi / 1.119;
-  for (int it = 0; it < 60; ++it)
-    {
-      const double a = hi - golden * (hi - lo), b = lo + golden * (hi - lo);
-      if (residual(a) < residual(b))
-        hi = b;
-      else
-        lo = a;
-    }
-  const double period = 2. * pi / (0.5 * (lo + hi));
+  // the DBC gap at first).
+  const double period =
+    references::fitted_period(t, eta, 0.8 * 2. * pi / 1.119, 1.25 * 2. * pi / 1.119);
   {
     std::ofstream series("sloshing_free_elevation.csv");
     series << "time_s,eta_m\n";
