@@ -2,6 +2,7 @@
 // contract (file and column names, summary keys), the static weight in the first row of
 // loadcells.csv against the masses from the dimensions (validation.md §1, §6), and bad input
 // stopped before any output is written.
+#include "reference_rig.h"
 #include "run_seiche.h"
 
 #include <seiche/io/csv_writer.h>
@@ -26,12 +27,6 @@ namespace
                                edits.substr(edits.find('|') + 1));
     write_text(dir / "platform.prm", prm);
     return (dir / "platform.prm").string();
-  }
-
-  double supported_mass_from_dimensions()
-  {
-    return 7850 * 0.95 * 0.30 * 0.02 + 1180 * (0.914 * 0.11 * 0.575 - 0.874 * 0.07 * 0.535) +
-           1000 * 0.874 * 0.07 * 0.40125;
   }
 } // namespace
 

@@ -8,6 +8,7 @@
 //    Tolerance 3 %: the rig's cells also carry their own weight (a few newtons against 243 N of
 //    axial force) and small bushing moments, and the superelement samples its hot spots
 //    at cell points while the static scene takes vertex maxima.
+#include "reference_rig.h"
 #include "run_seiche.h"
 
 #include <seiche/io/csv_writer.h>
@@ -26,12 +27,6 @@ namespace
     {"Mesh file", (source_dir() / "meshes" / "s_beam_loadcell.geo").string()},
     {"Mesh size", "0.005"},
     {"Write VTU", "false"}};
-
-  double supported_mass_from_dimensions()
-  {
-    return 7850 * 0.95 * 0.30 * 0.02 + 1180 * (0.914 * 0.11 * 0.575 - 0.874 * 0.07 * 0.535) +
-           1000 * 0.874 * 0.07 * 0.40125;
-  }
 } // namespace
 
 TEST(PlatformSuperelement, StaticWeightAndStressAgainstDirectFESolve)
