@@ -414,7 +414,7 @@ namespace seiche::reduction
     {
       double          von_mises = -1;
       unsigned int    cell = 0, vertex = 0;
-      Eigen::Vector3d position;
+      Eigen::Vector3d position = Eigen::Vector3d::Zero();
       Eigen::MatrixXd stress_modes;
     };
     std::array<std::vector<Candidate>, 12> best;
