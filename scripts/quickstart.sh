@@ -3,7 +3,7 @@
 # the fluid, compared with the solid filler) to its safety assessment, then filter and plot.
 # A scene whose load cells are the Craig–Bampton superelement (`Load cells/Model =
 # superelement`, the main scenes' default) gets it from the load-cell reduction scene first:
-# built once from the FE model (about 5 minutes on 2 cores), then reused while its inputs
+# built once from the FE model (about 1 minute on an idle 2-core machine), then reused while its inputs
 # (mesh, material, modes) are unchanged (input hash).
 # Results land in results/<scene>/ (report.md, summary.json, CSV, VTU/PVD, PNG).
 set -euo pipefail
