@@ -60,9 +60,12 @@ TEST(CouplingBadInput, SceneRefusesBeforeAnyWork)
 {
   const auto dir  = seiche::testing::fresh_directory("coupling_bad_input");
   const auto prm  = seiche::testing::source_dir() / "prm" / "platform_fluid.prm";
-  // Rigid cells: the default superelement file need not exist for these checks.
-  const std::string base = std::regex_replace(seiche::testing::read_text(prm),
-                                              std::regex("set Model +=[^\n]*"), "set Model = rigid");
+  // Rigid cells: the default superelement file need not exist for these checks; Δx = 16 mm
+  // for the band case below.
+  const std::string base = std::regex_replace(
+    std::regex_replace(seiche::testing::read_text(prm), std::regex("set Model +=[^\n]*"),
+                       "set Model = rigid"),
+    std::regex("set Particle spacing +=[^\n]*"), "set Particle spacing = 0.016");
   ASSERT_FALSE(base.empty());
   const auto run_with = [&](const std::string &name, const std::string &text) {
     const auto file = dir / (name + ".prm");
