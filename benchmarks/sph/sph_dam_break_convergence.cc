@@ -2,7 +2,6 @@
 // at a/Δx = 20, 40, 80, with the wall time of each run.
 //   sph_dam_break_convergence [output.csv]
 #include <seiche/io/csv_writer.h>
-#include <seiche/sph/probes.h>
 #include <seiche/sph/tank_particles.h>
 #include <seiche/sph/weakly_compressible_sph.h>
 
@@ -20,7 +19,6 @@ int main(int argc, char **argv)
                             {"particles_per_side", "dx_m", "n_particles", "n_steps",
                              "wall_time_s", "mean_abs_front_error", "max_abs_front_error"});
   const double a = references::martin_moyce_column_width, g = 9.81;
-  const auto &T = references::martin_moyce_T, &Z = references::martin_moyce_Z;
   for (const double per_side : {20., 40., 80.})
     {
       FluidParameters prm;
@@ -40,13 +38,11 @@ int main(int argc, char **argv)
       sph.initialize(0.);
       const auto start = std::chrono::steady_clock::now();
       double     mean = 0, worst = 0;
-      for (int k = 0; k < 15; ++k)
-        {
-          sph.advance_to(T[k] * std::sqrt(a / (2. * g)));
-          const double e = std::abs(surge_front_position(sph, 0, wall) / a - Z[k]);
-          mean += e / 15.;
-          worst = std::max(worst, e);
-        }
+      references::run_through_martin_moyce(sph, a, wall, g, [&](double, double z, double Z) {
+        const double e = std::abs(z - Z);
+        mean += e / references::martin_moyce_T.size();
+        worst = std::max(worst, e);
+      });
       const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       csv.add_row({per_side, prm.particle_spacing, double(sph.n_particles()),

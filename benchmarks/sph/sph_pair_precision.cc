@@ -70,15 +70,11 @@ int main(int argc, char **argv)
     tank.height       = 2. * a;
     const double wall = -0.5 * tank.length;
     auto sph = make_tank(prm, tank, [&](const Eigen::Vector2d &p) { return p[0] < wall + a && p[1] < a; });
-    const auto &T = references::martin_moyce_T, &Z = references::martin_moyce_Z;
     double error = 0;
-    for (int k = 0; k < 15; ++k)
-      {
-        sph->advance_to(T[k] * std::sqrt(a / (2. * g)));
-        const double z = surge_front_position(*sph, 0, wall) / a;
-        error += std::abs(z - Z[k]) / 15.;
-        row("dam_break_front_Z_at_T=" + std::to_string(T[k]).substr(0, 4), z);
-      }
+    references::run_through_martin_moyce(*sph, a, wall, g, [&](double T, double z, double Z) {
+      error += std::abs(z - Z) / references::martin_moyce_T.size();
+      row("dam_break_front_Z_at_T=" + std::to_string(T).substr(0, 4), z);
+    });
     row("dam_break_mean_abs_dZ", error);
   }
   {

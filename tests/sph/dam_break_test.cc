@@ -6,7 +6,6 @@
 // experiment was not removed instantly; validation.md §3), so a mean near 0.1 is what a correct
 // code reaches; 0.15 (5 % of the 3a travel) leaves room for that lead and fails for a wrong
 // kernel constant, sound speed or wall force, which shift the front by more than 0.3.
-#include <seiche/sph/probes.h>
 
 #include <gtest/gtest.h>
 
@@ -31,16 +30,12 @@ namespace
       return p[0] < wall + a && p[1] < a;
     });
     sph->initialize(0.);
-    const auto &T = references::martin_moyce_T, &Z = references::martin_moyce_Z;
     double error = 0;
-    for (int k = 0; k < 15; ++k)
-      {
-        sph->advance_to(T[k] * std::sqrt(a / (2. * g)));
-        const double z = surge_front_position(*sph, 0, wall) / a;
-        error += std::abs(z - Z[k]) / 15.;
-        std::cout << "a/dx = " << particles_per_side << "  T = " << T[k] << "  Z = " << z
-                  << "  Martin-Moyce " << Z[k] << "\n";
-      }
+    references::run_through_martin_moyce(*sph, a, wall, g, [&](double T, double z, double Z) {
+      error += std::abs(z - Z) / references::martin_moyce_T.size();
+      std::cout << "a/dx = " << particles_per_side << "  T = " << T << "  Z = " << z
+                << "  Martin-Moyce " << Z << "\n";
+    });
     std::cout << "a/dx = " << particles_per_side << ": mean |dZ| = " << error << "\n";
     return error;
   }
