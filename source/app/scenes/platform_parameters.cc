@@ -72,4 +72,29 @@ namespace seiche::app::platform_scene
     prm.leave_subsection();
     return sp;
   }
+
+  void declare_rig_structure(dealii::ParameterHandler &prm)
+  {
+    using dealii::Patterns::Anything;
+    using dealii::Patterns::Double;
+    prm.declare_entry("Cell spacing", "0.8, 0.2", Anything(),
+                      "Centre distance of the load cells along x and y (m).");
+    prm.declare_entry("Jig size", "0.95, 0.3, 0.02", Anything(), "Steel jig plate (m).");
+    prm.declare_entry("Jig density", "7850", Double(0), "kg/m³.");
+    prm.declare_entry("Tank inner size", "0.874, 0.07, 0.535", Anything(), "L, B, H (m).");
+    prm.declare_entry("Tank wall", "0.02", Double(0), "Acrylic wall thickness (m).");
+    prm.declare_entry("Tank density", "1180", Double(0), "Acrylic (kg/m³).");
+  }
+
+  void parse_rig_structure(dealii::ParameterHandler &prm, mbd::RigParameters &rig)
+  {
+    const auto spacing = parse_array<2>(prm.get("Cell spacing"), "Rig/Cell spacing");
+    rig.cell_spacing_x = spacing[0];
+    rig.cell_spacing_y = spacing[1];
+    rig.jig_size       = parse_eigen3(prm.get("Jig size"), "Rig/Jig size");
+    rig.jig_density    = prm.get_double("Jig density");
+    rig.tank_inner     = parse_eigen3(prm.get("Tank inner size"), "Rig/Tank inner size");
+    rig.tank_wall      = prm.get_double("Tank wall");
+    rig.tank_density   = prm.get_double("Tank density");
+  }
 } // namespace seiche::app::platform_scene

@@ -4,6 +4,7 @@
 
 #include <seiche/app/parameter_parsing.h>
 #include <seiche/app/scene.h>
+#include <seiche/mbd/platform_rig.h>
 #include <seiche/mbd/stewart_platform.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -38,6 +39,13 @@ namespace seiche::app::platform_scene
   /// against the .prm's folder; it must exist, and the message says which scene writes it),
   /// empty for rigid cells.
   std::filesystem::path superelement_file(dealii::ParameterHandler &prm, const RunContext &context);
+
+  /// Inside subsection `Rig`: the entries both platform scenes have (cell spacing, jig, tank);
+  /// each scene adds its own fill entries.
+  void declare_rig_structure(dealii::ParameterHandler &prm);
+
+  /// Inside subsection `Rig`: read those entries into `rig`.
+  void parse_rig_structure(dealii::ParameterHandler &prm, mbd::RigParameters &rig);
 
   /// Read and check subsection `Platform`.
   mbd::StewartPlatformParameters parse_platform_parameters(dealii::ParameterHandler &prm);

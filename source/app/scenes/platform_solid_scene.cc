@@ -102,13 +102,7 @@ namespace seiche::app
       platform_scene::declare_platform_parameters(prm);
 
       prm.enter_subsection("Rig");
-      prm.declare_entry("Cell spacing", "0.8, 0.2", Anything(),
-                        "Centre distance of the load cells along x and y (m).");
-      prm.declare_entry("Jig size", "0.95, 0.3, 0.02", Anything(), "Steel jig plate (m).");
-      prm.declare_entry("Jig density", "7850", Double(0), "kg/m³.");
-      prm.declare_entry("Tank inner size", "0.874, 0.07, 0.535", Anything(), "L, B, H (m).");
-      prm.declare_entry("Tank wall", "0.02", Double(0), "Acrylic wall thickness (m).");
-      prm.declare_entry("Tank density", "1180", Double(0), "Acrylic (kg/m³).");
+      platform_scene::declare_rig_structure(prm);
       prm.declare_entry("Fill depth", "0.40125", Double(0), "Depth of the solid filler (m).");
       prm.declare_entry("Filler density", "1000", Double(0), "Water's density (kg/m³).");
       prm.leave_subsection();
@@ -189,14 +183,7 @@ namespace seiche::app
       c.rig.platform = platform_scene::parse_platform_parameters(prm);
 
       prm.enter_subsection("Rig");
-      const auto spacing = parse_array<2>(prm.get("Cell spacing"), "Rig/Cell spacing");
-      c.rig.cell_spacing_x = spacing[0];
-      c.rig.cell_spacing_y = spacing[1];
-      c.rig.jig_size       = parse_eigen3(prm.get("Jig size"), "Rig/Jig size");
-      c.rig.jig_density    = prm.get_double("Jig density");
-      c.rig.tank_inner     = parse_eigen3(prm.get("Tank inner size"), "Rig/Tank inner size");
-      c.rig.tank_wall      = prm.get_double("Tank wall");
-      c.rig.tank_density   = prm.get_double("Tank density");
+      platform_scene::parse_rig_structure(prm, c.rig);
       c.rig.fill_depth     = prm.get_double("Fill depth");
       c.rig.cargo_density  = prm.get_double("Filler density");
       c.rig.with_cargo     = true;
