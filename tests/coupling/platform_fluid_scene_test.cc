@@ -64,3 +64,74 @@ TEST(PlatformFluidScene, CoarseRunRatioAboveOneAndPeakNearMaximumAcceleration)
   EXPECT_GT(ratio, 1.0);
   EXPECT_LT(std::min(std::abs(phase - 0.25), std::abs(phase - 0.75)), 0.1);
 }
+
+// The uncertainty band next to the verdict (issue 6): its companions are the scene itself at
+// 1.5 Δx and at 2 Δt_mbd (window scaled alike), so each companion's peak must be that of an
+// independent run of the scene at those settings; the band is the sum of the two relative
+// changes, and the verdict judges the band's upper edge: with a required safety factor between
+// the plain one, yield/σ_peak, and the band's, yield/(σ_peak (1 + band)), the cell is not safe.
+// All runs share one explicit fluid domain: the automatic one grows with the companion's wall
+// thickness, which shifts the cell grid, and the impact peak of this chaotic flow moves by
+// several per cent under such round-off-level changes (benchmarks/coupling/README.md).
+TEST(PlatformFluidScene, UncertaintyBandFromIndependentRunsJudgesItsUpperEdge)
+{
+  namespace st   = seiche::testing;
+  const auto dir = st::fresh_directory("platform_fluid_band");
+  const std::string base = st::with_settings(
+    st::read_text(st::source_dir() / "prm" / "platform_fluid.prm"),
+    {{"Particle spacing", "0.016"}, {"Periods", "1"}, {"Particle output interval", "0"},
+     {"Rig VTU interval", "0"}, {"Model", "rigid"}, {"Solid filler comparison", "false"},
+     {"Fluid domain", "-0.75, -0.25, -0.2, 0.75, 0.25, 0.75"}});
+  ASSERT_FALSE(base.empty());
+  const auto run = [&](const std::string &name,
+                       const std::vector<std::pair<std::string, std::string>> &settings) {
+    st::write_text(dir / (name + ".prm"), st::with_settings(base, settings));
+    const auto r = st::run_seiche((dir / (name + ".prm")).string() + " --output " +
+                                  (dir / name).string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return nlohmann::json::parse(st::read_text(dir / name / "summary.json"));
+  };
+  const std::vector<std::pair<std::string, std::string>> no_band = {
+    {"Band spacing ratio", "0"}, {"Band time step ratio", "0"}};
+  auto with = [&](std::vector<std::pair<std::string, std::string>> s) {
+    s.insert(s.end(), no_band.begin(), no_band.end());
+    return s;
+  };
+  const double peak   = run("plain", no_band)["peak_von_mises_fluid_Pa"];
+  const double coarse = run("coarse", with({{"Particle spacing", "0.024"}}))["peak_von_mises_fluid_Pa"];
+  const double longer = run("long_step", with({{"Multibody time step", "2e-3"},
+                                               {"Exchange interval", "2e-3"},
+                                               {"Probe interval", "2e-3"}}))["peak_von_mises_fluid_Pa"];
+  const double band_spacing = std::abs(coarse - peak) / peak;
+  const double band_step    = std::abs(longer - peak) / peak;
+  const double band         = band_spacing + band_step;
+  ASSERT_GT(band, 1e-4) << "the companions must differ for the verdict check below";
+  const double safety      = 215e6 / peak;
+  const double safety_band = safety / (1 + band);
+  const double required    = std::sqrt(safety * safety_band);
+
+  const auto j = run("band", {{"Band spacing ratio", "1.5"}, {"Band time step ratio", "2"},
+                              {"Band time step spacing", "run"},
+                              {"Required safety factor", std::to_string(required)}});
+  // The 2-D run is deterministic at a given thread count: the same settings give the same peak.
+  const double tol = 1e-9;
+  EXPECT_NEAR(j["peak_von_mises_fluid_Pa"].get<double>() / peak, 1., tol);
+  ASSERT_EQ(j["band_runs"].size(), 3u) << j["band_runs"];
+  const auto &spacing_run = j["band_runs"][1];
+  const auto &step_run    = j["band_runs"][2];
+  EXPECT_DOUBLE_EQ(spacing_run["particle_spacing_m"].get<double>(), 0.024);
+  EXPECT_DOUBLE_EQ(spacing_run["multibody_time_step_s"].get<double>(), 1e-3);
+  EXPECT_DOUBLE_EQ(step_run["particle_spacing_m"].get<double>(), 0.016);
+  EXPECT_DOUBLE_EQ(step_run["multibody_time_step_s"].get<double>(), 2e-3);
+  EXPECT_NEAR(spacing_run["peak_von_mises_Pa"].get<double>() / coarse, 1., tol);
+  EXPECT_NEAR(step_run["peak_von_mises_Pa"].get<double>() / longer, 1., tol);
+  EXPECT_NEAR(j["band_change_spacing"].get<double>(), band_spacing, 1e-6 * band);
+  EXPECT_NEAR(j["band_change_time_step"].get<double>(), band_step, 1e-6 * band);
+  EXPECT_NEAR(j["uncertainty_band"].get<double>(), band, 1e-6 * band);
+  EXPECT_NEAR(j["safety_factor_with_band"].get<double>() / safety_band, 1., 1e-6);
+  EXPECT_GT(j["safety_factor"].get<double>(), j["required_safety_factor"].get<double>());
+  EXPECT_LT(j["safety_factor_with_band"].get<double>(), j["required_safety_factor"].get<double>());
+  EXPECT_EQ(j["verdict"], "not safe");
+  std::cout << "peak " << peak << " Pa; band " << band << " (Δx " << band_spacing << ", Δt_mbd "
+            << band_step << "); safety " << safety << " → " << safety_band << std::endl;
+}
