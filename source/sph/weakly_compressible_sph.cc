@@ -631,8 +631,11 @@ namespace seiche::sph
   }
 
   // Exclusion as DualSPHysics does it (RhopOut, PosOut): a fluid particle whose density left
-  // the band or that left the domain box is taken out of the run and counted, its mass kept in
-  // the books. The run stops once the excluded mass passes max_excluded_fraction of the initial
+  // the band, that went further than the penetration tolerance beyond a wall's inner face (a
+  // jet through a DBC wall corner in a violent impact; DualSPHysics lets such a particle run on
+  // until it leaves the domain, here it goes at once, before it disturbs the wall's density),
+  // or that left the domain box is taken out of the run and counted, its mass kept in the
+  // books. The run stops once the excluded mass passes max_excluded_fraction of the initial
   // fluid mass (with 0: at the first such particle), checked once the step is complete so that
   // the stopped state is consistent. NaN states are left to check_state().
   template <int dim>
@@ -640,27 +643,63 @@ namespace seiche::sph
   {
     const double      rho_lo = prm.min_density_ratio * prm.reference_density;
     const double      rho_hi = prm.max_density_ratio * prm.reference_density;
+    const double      tol    = prm.penetration_tolerance * prm.particle_spacing;
     const std::size_t n      = rho.size();
-    std::size_t       kept   = 0;
+    std::vector<RigidBodyState> states;
+    for (const auto &b : bodies)
+      states.push_back(b.state_at(t));
+    enum Reason : std::int8_t { keep = 0, density, domain, penetration };
+    // The tests in parallel (the containment test is a rigid transform per particle and body);
+    // the rare removal below is serial.
+    exclusion_reason.assign(n, keep);
+    std::size_t flagged = 0;
+#pragma omp parallel for schedule(static) reduction(+ : flagged) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
       {
-        bool outside = false;
+        if (body_of[i] >= 0)
+          continue;
+        Point x;
+        bool  outside = false;
         for (int d = 0; d < dim; ++d)
-          outside = outside || pos[d][i] < domain_lower[d] || pos[d][i] > domain_upper[d];
-        const bool out_of_band = rho[i] < rho_lo || rho[i] > rho_hi;
-        if (body_of[i] < 0 && (outside || out_of_band))
+          {
+            x[d]    = pos[d][i];
+            outside = outside || x[d] < domain_lower[d] || x[d] > domain_upper[d];
+          }
+        std::int8_t reason = rho[i] < rho_lo || rho[i] > rho_hi ? density : outside ? domain : keep;
+        for (std::size_t b = 0; b < bodies.size() && reason == keep; ++b)
+          if (const auto &box = bodies[b].containment_box())
+            {
+              const Point y = DynamicBoundaryWall<dim>::body_point(states[b], x);
+              if ((y.array() < box->min().array() - tol).any() ||
+                  (y.array() > box->max().array() + tol).any())
+                reason = std::int8_t(penetration + b);
+            }
+        exclusion_reason[i] = reason;
+        flagged += reason != keep;
+      }
+    if (flagged == 0)
+      return;
+
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        if (const std::int8_t reason = exclusion_reason[i]; reason != keep)
           {
             std::ostringstream s;
-            if (out_of_band)
+            if (reason == density)
               s << "fluid density " << rho[i] << " kg/m^3 outside the band [" << rho_lo << ", "
                 << rho_hi << "]";
-            else
+            else if (reason == domain)
               s << "fluid particle left the domain box";
+            else
+              s << "fluid particle penetrated a wall of '" << bodies[reason - penetration].name()
+                << "' (more than " << tol << " m beyond its inner face)";
             s << ", particle at (";
             for (int d = 0; d < dim; ++d)
               s << (d ? ", " : "") << pos[d][i];
             s << ") m";
-            ++(out_of_band ? excluded.density : excluded.domain);
+            ++(reason == density ? excluded.density :
+               reason == domain  ? excluded.domain : excluded.penetration);
             excluded.mass += m[i];
             excluded.last_time   = t;
             excluded.last_reason = s.str();
@@ -680,8 +719,6 @@ namespace seiche::sph
           }
         ++kept;
       }
-    if (kept == n)
-      return;
     for (int d = 0; d < dim; ++d)
       {
         pos[d].resize(kept);
@@ -701,7 +738,8 @@ namespace seiche::sph
       {
         std::ostringstream s;
         s << excluded.count() << " fluid particle(s) excluded (" << excluded.density
-          << " for density, " << excluded.domain << " for leaving the domain), "
+          << " for density, " << excluded.penetration << " for penetrating a wall, "
+          << excluded.domain << " for leaving the domain), "
           << 100. * excluded.mass / initial_fluid_mass << " % of the fluid mass, above the limit "
           << 100. * prm.max_excluded_fraction << " %; latest: " << excluded.last_reason;
         throw SimulationStopped(t, s.str());

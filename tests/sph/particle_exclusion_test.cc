@@ -1,7 +1,7 @@
 // Particle exclusion (DualSPHysics "particles excluded", RhopOut/PosOut): a fluid particle that
-// leaves the domain box is removed from the run and counted, and its mass stays in the books
-// (mass in the run + excluded mass = initial mass, exactly); with a zero limit the first such
-// particle stops the run with the time and the reason.
+// leaves the domain box, or that penetrates a wall, is removed from the run and counted, and
+// its mass stays in the books (mass in the run + excluded mass = initial mass, exactly); with a
+// zero limit the first such particle stops the run with the time and the reason.
 #include <seiche/sph/tank_particles.h>
 #include <seiche/sph/weakly_compressible_sph.h>
 
@@ -33,7 +33,62 @@ namespace
     sph->initialize(0.);
     return sph;
   }
+
+  // Two lone fluid particles falling freely from y = 0.18 and 0.35 m in an empty 0.4 m tank
+  // whose containment box (the walls' inner faces as the guard sees them) starts at y = 0.1 m,
+  // far above the real bottom: free fall takes the first past 0.1 − 0.5 Δx = 0.09 m at
+  // √(2 · 0.09 / g) = 0.135 s, the second at 0.23 s, with no wall particle within reach, so the
+  // penetration guard alone sees them.
+  std::unique_ptr<WeaklyCompressibleSPH<2>> particles_falling_through_a_face(const double limit)
+  {
+    FluidParameters prm;
+    prm.particle_spacing      = 0.02;
+    prm.speed_of_sound        = 10.;
+    prm.max_excluded_fraction = limit;
+    RectangularTank tank;
+    tank.length = 0.2;
+    tank.height = 0.4;
+    const auto particles = generate_tank_particles<2>(tank, prm, 0.1);
+    auto       sph       = std::make_unique<WeaklyCompressibleSPH<2>>(prm);
+    sph->add_fluid({Eigen::Vector2d(0., 0.18), Eigen::Vector2d(0., 0.35)},
+                   {prm.reference_density, prm.reference_density}, particles.particle_mass);
+    DynamicBoundaryWall<2> wall("tank", particles.wall_positions, RigidBodyState());
+    wall.set_containment(Eigen::AlignedBox2d(Eigen::Vector2d(-0.1, 0.1), Eigen::Vector2d(0.1, 0.5)));
+    sph->add_wall_body(std::move(wall), particles.wall_densities, particles.particle_mass);
+    sph->set_domain(Eigen::Vector2d(-0.2, -0.2), Eigen::Vector2d(0.2, 0.6));
+    sph->initialize(0.);
+    return sph;
+  }
 } // namespace
+
+TEST(ParticleExclusion, PenetratingAWallIsCountedAndMassAccountedFor)
+{
+  auto         sph   = particles_falling_through_a_face(0.6); // one of the two may go
+  const double mass0 = sph->total_fluid_mass();
+  sph->advance_to(0.2);
+  const ExcludedParticles &ex = sph->excluded_particles();
+  EXPECT_EQ(ex.penetration, 1u);
+  EXPECT_EQ(ex.domain + ex.density, 0u);
+  EXPECT_EQ(sph->n_fluid_particles(), 1u);
+  EXPECT_DOUBLE_EQ(sph->total_fluid_mass() + ex.mass, mass0);
+  EXPECT_NE(ex.last_reason.find("penetrated a wall of 'tank'"), std::string::npos) << ex.last_reason;
+  EXPECT_NEAR(ex.last_time, std::sqrt(2. * 0.09 / 9.81), 0.01);
+}
+
+TEST(ParticleExclusion, ZeroLimitStopsAtTheFirstPenetration)
+{
+  auto sph = particles_falling_through_a_face(0.);
+  try
+    {
+      sph->advance_to(0.2);
+      FAIL() << "the run should have stopped";
+    }
+  catch (const SimulationStopped &stop)
+    {
+      EXPECT_NEAR(stop.time, std::sqrt(2. * 0.09 / 9.81), 0.01);
+      EXPECT_NE(stop.reason.find("1 for penetrating a wall"), std::string::npos) << stop.reason;
+    }
+}
 
 TEST(ParticleExclusion, LeavingTheDomainIsCountedAndMassAccountedFor)
 {

@@ -40,7 +40,8 @@ namespace seiche::sph
     RigidBodyState state_at(double t) const;
 
     /// Fluid particles found outside this box (body frame, grown by a tolerance) have
-    /// penetrated the wall: the run stops.
+    /// penetrated the wall: at the start the run refuses to begin, later they are excluded
+    /// (FluidParameters::max_excluded_fraction).
     void set_containment(const Box &inner_box) { containment = inner_box; }
     const std::optional<Box> &containment_box() const { return containment; }
 

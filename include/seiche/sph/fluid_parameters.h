@@ -42,18 +42,18 @@ namespace seiche::sph
     /// Neighbour cells per kernel support: 1 (3^dim block of 2h cells) or 2 (5^dim of h).
     unsigned int cells_per_support = 1;
 
-    /// Stability guards: a fluid density outside [min_density_ratio, max_density_ratio] ρ0
+    /// Stability guards: a fluid density outside [min_density_ratio, max_density_ratio] ρ0,
+    /// or a fluid particle further than penetration_tolerance × Δx beyond a wall's inner face,
     /// excludes the particle (see max_excluded_fraction); the run stops when dt falls below
-    /// min_time_step_fraction × CFL h / c0, or when a fluid particle goes further than
-    /// penetration_tolerance × Δx beyond a wall's inner face.
+    /// min_time_step_fraction × CFL h / c0.
     double min_density_ratio      = 0.7;
     double max_density_ratio      = 1.3;
     double min_time_step_fraction = 1e-3;
     double penetration_tolerance  = 0.5;
 
     /// Exclusion (DualSPHysics "particles excluded", RhopOut and PosOut): a fluid particle whose
-    /// density leaves the band above, or that leaves the domain box, is removed from the run
-    /// and counted; the run stops once the excluded mass exceeds this fraction of the initial
+    /// density leaves the band above, that penetrates a wall or that leaves the domain box, is
+    /// removed from the run and counted; the run stops once the excluded mass exceeds this fraction of the initial
     /// fluid mass. 0 stops at the first such particle.
     double max_excluded_fraction = 0.;
 

@@ -36,12 +36,13 @@ namespace seiche::sph
   /// (per unit breadth in 2-D, as the particle masses).
   struct ExcludedParticles
   {
-    std::size_t density = 0; ///< density left the band [min, max density ratio] ρ0
-    std::size_t domain  = 0; ///< position left the domain box
-    double      mass    = 0;
-    double      last_time = 0;        ///< time of the latest exclusion (s)
-    std::string last_reason;          ///< its reason and place
-    std::size_t count() const { return density + domain; }
+    std::size_t density     = 0; ///< density left the band [min, max density ratio] ρ0
+    std::size_t domain      = 0; ///< position left the domain box
+    std::size_t penetration = 0; ///< further than the tolerance beyond a wall's inner face
+    double      mass        = 0;
+    double      last_time   = 0; ///< time of the latest exclusion (s)
+    std::string last_reason;     ///< its reason and place
+    std::size_t count() const { return density + domain + penetration; }
   };
 
   template <int dim>
@@ -182,6 +183,8 @@ namespace seiche::sph
     std::vector<double>       scratch_double;
     std::vector<float>        scratch_float;
     std::vector<std::int32_t> scratch_int;
+    /// Per particle, why exclude_particles() removes it this step (0: kept).
+    std::vector<std::int8_t> exclusion_reason;
 
     double        t = 0, dt_last = 0, dt_floor = 0;
     unsigned long steps        = 0;

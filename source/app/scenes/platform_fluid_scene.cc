@@ -485,7 +485,8 @@ namespace seiche::app
       r.excluded.mass *= dim == 2 ? c.fluid.breadth : 1.;
       if (r.excluded.count() > 0)
         std::cout << "  " << r.excluded.count() << " fluid particle(s) excluded ("
-                  << r.excluded.density << " density, " << r.excluded.domain << " domain), "
+                  << r.excluded.density << " density, " << r.excluded.penetration << " wall, "
+                  << r.excluded.domain << " domain), "
                   << r.excluded.mass << " kg; latest at t = " << r.excluded.last_time
                   << " s: " << r.excluded.last_reason << std::endl;
       r.static_axial   = -0.25 * (rig.supported_mass() - hydrostatic.force.z() / 9.81) * 9.81;
@@ -1044,6 +1045,7 @@ namespace seiche::app
       j["fluid_mass_kg"]           = fluid.fluid_mass;
       // Particles removed from the run (sph::ExcludedParticles), whole-tank mass.
       j["n_excluded_particles"]    = fluid.excluded.count();
+      j["n_excluded_penetration"]  = fluid.excluded.penetration;
       j["excluded_mass_kg"]        = fluid.excluded.mass;
       j["excluded_mass_fraction"]  = fluid.excluded.mass / (fluid.excluded.mass + fluid.fluid_mass);
       j["hydrostatic_force_z_N"]   = fluid.hydrostatic.force.z();
@@ -1097,8 +1099,11 @@ namespace seiche::app
                        format_number(fluid.max_residual) + ".");
       if (fluid.excluded.count() > 0)
         report.paragraph(std::to_string(fluid.excluded.count()) +
-                         " fluid particle(s) left the density band or the domain and were "
-                         "excluded from the run (" + format_number(fluid.excluded.mass) +
+                         " fluid particle(s) were excluded from the run (" +
+                         std::to_string(fluid.excluded.density) + " for the density band, " +
+                         std::to_string(fluid.excluded.penetration) + " for penetrating a wall, " +
+                         std::to_string(fluid.excluded.domain) + " for leaving the domain; " +
+                         format_number(fluid.excluded.mass) +
                          " kg; latest at t = " + format_number(fluid.excluded.last_time) +
                          " s: " + fluid.excluded.last_reason + ").");
       std::vector<std::vector<std::string>> rows = {

@@ -62,13 +62,13 @@ namespace seiche::app::sph_scene
     prm.declare_entry("Minimum time step fraction", "1e-3", Double(),
                       "Stability guard: stop when dt < this * CFL h / c0.");
     prm.declare_entry("Penetration tolerance", "0.5", Double(),
-                      "Stability guard: stop when a fluid particle is this many dx beyond a "
+                      "Stability guard: exclude a fluid particle that is this many dx beyond a "
                       "wall's inner face.");
     prm.declare_entry("Maximum excluded fraction", "0.01", Double(),
-                      "Fluid particles whose density leaves the band above or that leave the "
-                      "domain are excluded from the run and counted (DualSPHysics RhopOut, "
-                      "PosOut); stop when the excluded mass exceeds this fraction of the fluid "
-                      "mass. 0 stops at the first one.");
+                      "Fluid particles whose density leaves the band above, that penetrate a "
+                      "wall or that leave the domain are excluded from the run and counted "
+                      "(DualSPHysics RhopOut, PosOut); stop when the excluded mass exceeds this "
+                      "fraction of the fluid mass. 0 stops at the first one.");
     prm.leave_subsection();
   }
 
@@ -222,7 +222,8 @@ namespace seiche::app::sph_scene
                 const auto &ex = sph.excluded_particles();
                 std::cerr << "\nt = " << ex.last_time << " s: " << excluded
                           << " fluid particle(s) excluded so far (" << ex.density
-                          << " density, " << ex.domain << " domain; "
+                          << " density, " << ex.penetration << " wall, " << ex.domain
+                          << " domain; "
                           << 100. * ex.mass / (ex.mass + sph.total_fluid_mass())
                           << " % of the fluid mass); latest: " << ex.last_reason << std::endl;
                 while (next_exclusion_report <= excluded)
@@ -269,6 +270,7 @@ namespace seiche::app::sph_scene
     j["n_excluded_particles"]             = ex.count();
     j["n_excluded_density"]               = ex.density;
     j["n_excluded_domain"]                = ex.domain;
+    j["n_excluded_penetration"]           = ex.penetration;
     j["excluded_mass_kg"]                 = ex.mass * breadth;
     j["excluded_mass_fraction"]           = ex.mass / (ex.mass + sph.total_fluid_mass());
     j["fluid_mass_in_run_kg"]             = sph.total_fluid_mass() * breadth;
