@@ -2,8 +2,9 @@
 // resonant sway A = 0.087 m, T = 1.12 s (C² ramp over the first period after 1 s at rest) for
 // 100 periods at a coarse Δx. Checked: the run reaches its end (no guard stops it: no NaN, no dt
 // collapse, excluded particles below the limit); the fluid mass in the run plus the excluded
-// mass is the initial mass (exclusions accounted for); no fluid particle is ever found beyond a
-// wall (checked independently of the guard at every sample, in the tank frame); the fluid speed
+// mass is the initial mass (exclusions accounted for); no fluid particle penetrates a wall: the
+// guard excludes none for it, and none is found beyond a wall at any sample (checked
+// independently of the guard, in the tank frame); the fluid speed
 // stays bounded by an energy argument. SEICHE_STRESS_PERIODS=n runs n periods instead of 100
 // (a quick look; the test as registered runs 100).
 #include <seiche/sph/prescribed_sway.h>
@@ -63,11 +64,14 @@ TEST(ResonantSwayStress, HundredPeriodsCoarse)
             << " m: " << sph->n_steps() << " steps, max fluid speed " << v_max
             << " m/s (bound " << v_bound << "), deepest position beyond a wall face "
             << worst_outside << " m (tolerance " << tol << "), excluded " << ex.count() << " ("
-            << ex.density << " density, " << ex.domain << " domain), "
+            << ex.density << " density, " << ex.penetration << " wall, " << ex.domain
+            << " domain), "
             << 100. * ex.mass / mass0 << " % of the mass\n";
   EXPECT_NEAR(sph->time(), t_end, 1e-9);
   EXPECT_NEAR(sph->total_fluid_mass() + ex.mass, mass0, 1e-6 * mass0);
   EXPECT_LE(ex.mass, prm.max_excluded_fraction * mass0);
+  // No wall penetration: none excluded for it, and no particle left in the run beyond a face.
+  EXPECT_EQ(ex.penetration, 0u);
   EXPECT_LT(worst_outside, tol);
   EXPECT_LT(v_max, v_bound);
 }
