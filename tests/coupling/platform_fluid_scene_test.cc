@@ -29,7 +29,7 @@ TEST(PlatformFluidScene, CoarseRunRatioAboveOneAndPeakNearMaximumAcceleration)
   set("set Particle output interval = 0.05", "set Particle output interval = 0");
   set("set Rig VTU interval         = 0.05", "set Rig VTU interval         = 0");
   // Rigid cells (influence factors) and no band companions keep the test short: the
-  // superelement's cells are the scene's default but need the 5-minute reduction first.
+  // superelement's cells are the scene's default but need the reduction (50 s) first.
   prm = std::regex_replace(prm, std::regex("set Model +=[^\n]*"), "set Model = rigid");
   prm = std::regex_replace(prm, std::regex("set Band spacing ratio +=[^\n]*"), "set Band spacing ratio = 0");
   prm = std::regex_replace(prm, std::regex("set Band time step ratio +=[^\n]*"),
