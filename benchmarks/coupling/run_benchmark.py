@@ -97,6 +97,8 @@ def main():
     common = {"Periods": a.periods, "Particle output interval": "0", "Rig VTU interval": "0",
               "Solid filler comparison": "false", "Band spacing ratio": "0",
               "Band time step ratio": "0", "Band time step spacing": "run", "Model": a.cells}
+    if "set Band round-off runs" in base:  # older .prm files lack it
+        common["Band round-off runs"] = "0"
     if a.cells == "superelement":
         common["Superelement file"] = str(Path(a.superelement).resolve())
     dx0 = re.search(r"set Particle spacing\s*=\s*(\S+)", base).group(1)

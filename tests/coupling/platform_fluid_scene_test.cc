@@ -10,7 +10,9 @@
 #include "../app/run_seiche.h"
 
 #include <cmath>
+#include <iomanip>
 #include <regex>
+#include <sstream>
 
 TEST(PlatformFluidScene, CoarseRunRatioAboveOneAndPeakNearMaximumAcceleration)
 {
@@ -36,6 +38,8 @@ TEST(PlatformFluidScene, CoarseRunRatioAboveOneAndPeakNearMaximumAcceleration)
                            "set Band time step ratio = 0");
   prm = std::regex_replace(prm, std::regex("set Band time step spacing +=[^\n]*"),
                            "set Band time step spacing = run");
+  prm = std::regex_replace(prm, std::regex("set Band round-off runs +=[^\n]*"),
+                           "set Band round-off runs = 0");
   st::write_text(dir / "coarse.prm", prm);
   const auto run = st::run_seiche((dir / "coarse.prm").string() + " --output " + (dir / "out").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
@@ -66,9 +70,9 @@ TEST(PlatformFluidScene, CoarseRunRatioAboveOneAndPeakNearMaximumAcceleration)
 }
 
 // The uncertainty band next to the verdict (issue 6): its companions are the scene itself at
-// 1.5 Δx and at 2 Δt_mbd (window scaled alike), so each companion's peak must be that of an
-// independent run of the scene at those settings; the band is the sum of the two relative
-// changes, and the verdict judges the band's upper edge: with a required safety factor between
+// 1.5 Δx, at 2 Δt_mbd (window scaled alike) and on a cell grid shifted by Δx/3, so each
+// companion's peak must be that of an independent run of the scene at those settings; the band
+// is the sum of the three relative changes, and the verdict judges the band's upper edge: with a required safety factor between
 // the plain one, yield/σ_peak, and the band's, yield/(σ_peak (1 + band)), the cell is not safe.
 // All runs share one explicit fluid domain: the automatic one grows with the companion's wall
 // thickness, which shifts the cell grid, and the impact peak of this chaotic flow moves by
@@ -92,7 +96,7 @@ TEST(PlatformFluidScene, UncertaintyBandFromIndependentRunsJudgesItsUpperEdge)
     return nlohmann::json::parse(st::read_text(dir / name / "summary.json"));
   };
   const std::vector<std::pair<std::string, std::string>> no_band = {
-    {"Band spacing ratio", "0"}, {"Band time step ratio", "0"}};
+    {"Band spacing ratio", "0"}, {"Band time step ratio", "0"}, {"Band round-off runs", "0"}};
   auto with = [&](std::vector<std::pair<std::string, std::string>> s) {
     s.insert(s.end(), no_band.begin(), no_band.end());
     return s;
@@ -102,21 +106,30 @@ TEST(PlatformFluidScene, UncertaintyBandFromIndependentRunsJudgesItsUpperEdge)
   const double longer = run("long_step", with({{"Multibody time step", "2e-3"},
                                                {"Exchange interval", "2e-3"},
                                                {"Probe interval", "2e-3"}}))["peak_von_mises_fluid_Pa"];
-  const double band_spacing = std::abs(coarse - peak) / peak;
-  const double band_step    = std::abs(longer - peak) / peak;
-  const double band         = band_spacing + band_step;
+  // The round-off companion's domain: the lower corner moved by Δx/(1 + 2), as the scene does.
+  std::ostringstream shifted;
+  shifted << std::setprecision(17);
+  for (const double v : {-0.75, -0.25, -0.2})
+    shifted << v - 0.016 / 3 << ", ";
+  shifted << "0.75, 0.25, 0.75";
+  const double regridded =
+    run("shifted", with({{"Fluid domain", shifted.str()}}))["peak_von_mises_fluid_Pa"];
+  const double band_spacing  = std::abs(coarse - peak) / peak;
+  const double band_step     = std::abs(longer - peak) / peak;
+  const double band_round_off = std::abs(regridded - peak) / peak;
+  const double band          = band_spacing + band_step + band_round_off;
   ASSERT_GT(band, 1e-4) << "the companions must differ for the verdict check below";
   const double safety      = 215e6 / peak;
   const double safety_band = safety / (1 + band);
   const double required    = std::sqrt(safety * safety_band);
 
   const auto j = run("band", {{"Band spacing ratio", "1.5"}, {"Band time step ratio", "2"},
-                              {"Band time step spacing", "run"},
+                              {"Band time step spacing", "run"}, {"Band round-off runs", "1"},
                               {"Required safety factor", std::to_string(required)}});
   // The 2-D run is deterministic at a given thread count: the same settings give the same peak.
   const double tol = 1e-9;
   EXPECT_NEAR(j["peak_von_mises_fluid_Pa"].get<double>() / peak, 1., tol);
-  ASSERT_EQ(j["band_runs"].size(), 3u) << j["band_runs"];
+  ASSERT_EQ(j["band_runs"].size(), 4u) << j["band_runs"];
   const auto &spacing_run = j["band_runs"][1];
   const auto &step_run    = j["band_runs"][2];
   EXPECT_DOUBLE_EQ(spacing_run["particle_spacing_m"].get<double>(), 0.024);
@@ -125,13 +138,16 @@ TEST(PlatformFluidScene, UncertaintyBandFromIndependentRunsJudgesItsUpperEdge)
   EXPECT_DOUBLE_EQ(step_run["multibody_time_step_s"].get<double>(), 2e-3);
   EXPECT_NEAR(spacing_run["peak_von_mises_Pa"].get<double>() / coarse, 1., tol);
   EXPECT_NEAR(step_run["peak_von_mises_Pa"].get<double>() / longer, 1., tol);
+  EXPECT_NEAR(j["band_runs"][3]["peak_von_mises_Pa"].get<double>() / regridded, 1., tol);
   EXPECT_NEAR(j["band_change_spacing"].get<double>(), band_spacing, 1e-6 * band);
   EXPECT_NEAR(j["band_change_time_step"].get<double>(), band_step, 1e-6 * band);
+  EXPECT_NEAR(j["band_change_round_off"].get<double>(), band_round_off, 1e-6 * band);
   EXPECT_NEAR(j["uncertainty_band"].get<double>(), band, 1e-6 * band);
   EXPECT_NEAR(j["safety_factor_with_band"].get<double>() / safety_band, 1., 1e-6);
   EXPECT_GT(j["safety_factor"].get<double>(), j["required_safety_factor"].get<double>());
   EXPECT_LT(j["safety_factor_with_band"].get<double>(), j["required_safety_factor"].get<double>());
   EXPECT_EQ(j["verdict"], "not safe");
   std::cout << "peak " << peak << " Pa; band " << band << " (Δx " << band_spacing << ", Δt_mbd "
-            << band_step << "); safety " << safety << " → " << safety_band << std::endl;
+            << band_step << ", round-off " << band_round_off << "); safety " << safety << " → "
+            << safety_band << std::endl;
 }

@@ -71,6 +71,10 @@ namespace seiche::app
       /// the Δt_mbd companion runs at the companion Δx when `band_time_step_at_companion`.
       double                     band_spacing_ratio = 0, band_time_step_ratio = 0;
       bool                       band_time_step_at_companion = false;
+      /// Uncertainty band: companions at this run's settings with the fluid domain (the cell
+      /// grid) shifted, whose peaks differ from this run's only by round-off amplified by the
+      /// chaotic impacts; the largest change joins the band.
+      unsigned int               band_round_off_runs = 0;
 
       double end_time() const { return rest + (ramp_periods + n_periods) * period; }
       double depth() const { return fill_ratio * tank.height; }
@@ -612,6 +616,12 @@ namespace seiche::app
                         "Δx of the Δt_mbd companion and its reference: the run's own (a full-"
                         "cost extra run), or the companion Δx (the Δt_mbd effect measured at "
                         "the cheaper spacing, compared with the Δx companion).");
+      prm.declare_entry("Band round-off runs", "0", Integer(0, 20),
+                        "Uncertainty band: this many companions at the run's own Δx and Δt_mbd "
+                        "with the fluid domain's lower corner moved by fractions of Δx (the "
+                        "physics unchanged, only the order of the floating-point sums); the "
+                        "largest change of the peak stress, the round-off scatter that the "
+                        "impacts amplify, is added to the band. 0: none.");
       prm.leave_subsection();
 
       prm.enter_subsection("Bolts");
@@ -788,6 +798,7 @@ namespace seiche::app
       c.band_spacing_ratio          = prm.get_double("Band spacing ratio");
       c.band_time_step_ratio        = prm.get_double("Band time step ratio");
       c.band_time_step_at_companion = prm.get("Band time step spacing") == "companion";
+      c.band_round_off_runs         = static_cast<unsigned int>(prm.get_integer("Band round-off runs"));
       prm.leave_subsection();
 
       prm.enter_subsection("Bolts");
@@ -931,8 +942,9 @@ namespace seiche::app
 
       // Uncertainty band (issue 6): the relative change of the peak von Mises between this run
       // and a companion at a coarser Δx, plus its change between two Δt_mbd (the exchange
-      // interval scaled alike) at one Δx; the two are added (a conservative band for this run,
-      // the finest of each pair). Companion runs write no outputs.
+      // interval scaled alike) at one Δx, plus the largest change over the round-off companions
+      // (the same run on a shifted cell grid); the parts are added (a conservative band for
+      // this run, the finest of each pair). Companion runs write no outputs.
       struct BandRun
       {
         std::string what;
@@ -945,9 +957,9 @@ namespace seiche::app
                              r.peak_vm, r.peak_mean_f13, r.wall_time});
         return r.peak_vm;
       };
-      double band = -1, band_spacing = -1, band_time_step = -1, band_wall = 0;
+      double band = -1, band_spacing = -1, band_time_step = -1, band_round_off = -1, band_wall = 0;
       std::string band_text;
-      if (c.band_spacing_ratio > 0 || c.band_time_step_ratio > 0)
+      if (c.band_spacing_ratio > 0 || c.band_time_step_ratio > 0 || c.band_round_off_runs > 0)
         {
           band_runs.push_back({"this run", c.fluid.particle_spacing, c.coupling.multibody_time_step,
                                fluid.peak_vm, fluid.peak_mean_f13, fluid.wall_time});
@@ -974,11 +986,29 @@ namespace seiche::app
                               " ms at Δx " + format_number(v.fluid.particle_spacing * 1e3) +
                               " mm: " + format_number(100 * band_time_step) + " %");
             }
-          band = std::max(band_spacing, 0.) + std::max(band_time_step, 0.);
+          if (c.band_round_off_runs > 0)
+            {
+              band_round_off = 0;
+              for (unsigned int k = 1; k <= c.band_round_off_runs; ++k)
+                {
+                  // Shifts of k Δx/(n + 2): never a whole cell, so each companion sorts anew.
+                  Config       v     = c;
+                  const double shift = k * c.fluid.particle_spacing / (c.band_round_off_runs + 2);
+                  v.domain = Eigen::AlignedBox3d(c.domain.min() - Eigen::Vector3d::Constant(shift),
+                                                 c.domain.max());
+                  const double peak = companion(v, "round-off companion " + std::to_string(k));
+                  band_round_off    = std::max(band_round_off, std::abs(peak - fluid.peak_vm) / fluid.peak_vm);
+                }
+              parts.push_back("largest over " + std::to_string(c.band_round_off_runs) +
+                              " shifted cell grids: " + format_number(100 * band_round_off) + " %");
+            }
+          band = std::max(band_spacing, 0.) + std::max(band_time_step, 0.) + std::max(band_round_off, 0.);
           for (std::size_t k = 1; k < band_runs.size(); ++k)
             band_wall += band_runs[k].wall_time;
-          band_text = "change of the peak von Mises, " + parts.front() +
-                      (parts.size() > 1 ? "; " + parts.back() : std::string()) + " (added)";
+          band_text = "change of the peak von Mises, " + parts.front();
+          for (std::size_t k = 1; k < parts.size(); ++k)
+            band_text += "; " + parts[k];
+          band_text += parts.size() > 1 ? " (added)" : "";
         }
 
       // Fatigue at the hot spot of the most-stressed cell, over the periodic part of the run.
@@ -1061,6 +1091,7 @@ namespace seiche::app
       j["uncertainty_band_compares"]    = band >= 0 ? nlohmann::json(band_text) : nlohmann::json(nullptr);
       j["band_change_spacing"]          = or_null(band_spacing);
       j["band_change_time_step"]        = or_null(band_time_step);
+      j["band_change_round_off"]        = or_null(band_round_off);
       j["band_wall_time_s"]             = band_wall;
       j["safety_factor_with_band"]      = safety_with_band;
       nlohmann::json runs = nlohmann::json::array();

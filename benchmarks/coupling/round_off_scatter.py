@@ -1,0 +1,70 @@
+#!/usr/bin/python3
+"""Round-off scatter of the coupled 2-D scene's peaks (issue 6): the same shortened main scene
+run several times with its fluid domain (the bounding box of the cell-linked list, far from any
+particle) moved by fractions of Δx. The physics is unchanged; only which particles share a cell,
+and so the order of the floating-point sums, differs. The spread of the peak mean(F1, F3), the
+P1 peak and the peak von Mises over these runs is the floor below which a resolution change
+(the uncertainty band's Δx and Δt_mbd companions) cannot be told from round-off in this chaotic
+flow. Writes scatter.csv and prints a Markdown table with mean, sample standard deviation and
+range (relative to the mean).
+
+Usage: /usr/bin/python3 benchmarks/coupling/round_off_scatter.py SEICHE OUT_DIR [--spacing 0.016]
+       [--shifts 5] [--periods 1] [--cells rigid|superelement] [--superelement FILE]"""
+import argparse
+import csv
+import statistics
+from pathlib import Path
+
+from run_benchmark import ROOT, run_case
+
+# Box of the tank frame that holds the tank and its walls at every sway position (A = 0.087 m).
+DOMAIN = (-0.75, -0.25, -0.2, 0.75, 0.25, 0.75)
+FIGURES = ["peak_mean_F1_F3_N", "P1_peak_Pa", "peak_von_mises_Pa"]
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("seiche")
+    p.add_argument("out", type=Path)
+    p.add_argument("--prm", type=Path, default=ROOT / "prm" / "platform_fluid.prm")
+    p.add_argument("--spacing", default="0.016")
+    p.add_argument("--shifts", type=int, default=5)
+    p.add_argument("--periods", default="1")
+    p.add_argument("--cells", default="rigid", choices=["rigid", "superelement"])
+    p.add_argument("--superelement", default="", help="absolute path of the superelement file")
+    a = p.parse_args()
+    a.out.mkdir(parents=True, exist_ok=True)
+    base = a.prm.read_text()
+    common = {"Periods": a.periods, "Particle spacing": a.spacing, "Particle output interval": "0",
+              "Rig VTU interval": "0", "Solid filler comparison": "false",
+              "Band spacing ratio": "0", "Band time step ratio": "0",
+              "Band time step spacing": "run", "Model": a.cells}
+    if "set Band round-off runs" in base:  # older .prm files lack it
+        common["Band round-off runs"] = "0"
+    if a.cells == "superelement":
+        common["Superelement file"] = str(Path(a.superelement).resolve())
+    rows = []
+    for k in range(a.shifts):
+        # Shifts of k Δx / (shifts + 2): never a whole cell, so each run sorts differently.
+        s = k * float(a.spacing) / (a.shifts + 2)
+        box = [DOMAIN[0] - s, DOMAIN[1], DOMAIN[2] - s, DOMAIN[3], DOMAIN[4], DOMAIN[5]]
+        changes = {**common, "Fluid domain": ", ".join(f"{v:.6f}" for v in box)}
+        name = f"dx{a.spacing}_shift{k}_T{a.periods}_{a.cells}"
+        rows.append({"shift_m": s, **run_case(a, base, name, "scatter", changes)})
+        print(f"{name}: " + ", ".join(f"{f} {rows[-1][f]:.5g}" for f in FIGURES), flush=True)
+    with open(a.out / "scatter.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=["shift_m", "n_particles", *FIGURES, "fluid_wall_time_s",
+                                          "load_average"], extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+    print(f"\nΔx = {a.spacing} m, {a.cells} cells, {len(rows)} runs\n")
+    print("| figure | mean | std / mean | (max − min) / mean |\n|---|---|---|---|")
+    for f in FIGURES:
+        v = [r[f] for r in rows]
+        mean = statistics.fmean(v)
+        std = statistics.stdev(v) if len(v) > 1 else 0.
+        print(f"| {f} | {mean:.5g} | {std / mean:.4f} | {(max(v) - min(v)) / mean:.4f} |")
+
+
+if __name__ == "__main__":
+    main()
