@@ -10,12 +10,10 @@ range (relative to the mean).
 
 Usage: /usr/bin/python3 benchmarks/coupling/round_off_scatter.py SEICHE OUT_DIR [--spacing 0.016]
        [--shifts 5] [--periods 1] [--cells rigid|superelement] [--superelement FILE]"""
-import argparse
 import csv
 import statistics
-from pathlib import Path
 
-from run_benchmark import ROOT, run_case
+from run_benchmark import benchmark_settings, run_case, scene_arguments
 
 # Box of the tank frame that holds the tank and its walls at every sway position (A = 0.087 m).
 DOMAIN = (-0.75, -0.25, -0.2, 0.75, 0.25, 0.75)
@@ -23,26 +21,13 @@ FIGURES = ["peak_mean_F1_F3_N", "P1_peak_Pa", "peak_von_mises_Pa"]
 
 
 def main():
-    p = argparse.ArgumentParser()
-    p.add_argument("seiche")
-    p.add_argument("out", type=Path)
-    p.add_argument("--prm", type=Path, default=ROOT / "prm" / "platform_fluid.prm")
+    p = scene_arguments("1")
     p.add_argument("--spacing", default="0.016")
     p.add_argument("--shifts", type=int, default=5)
-    p.add_argument("--periods", default="1")
-    p.add_argument("--cells", default="rigid", choices=["rigid", "superelement"])
-    p.add_argument("--superelement", default="", help="absolute path of the superelement file")
     a = p.parse_args()
     a.out.mkdir(parents=True, exist_ok=True)
     base = a.prm.read_text()
-    common = {"Periods": a.periods, "Particle spacing": a.spacing, "Particle output interval": "0",
-              "Rig VTU interval": "0", "Solid filler comparison": "false",
-              "Band spacing ratio": "0", "Band time step ratio": "0",
-              "Band time step spacing": "run", "Model": a.cells}
-    if "set Band round-off runs" in base:  # older .prm files lack it
-        common["Band round-off runs"] = "0"
-    if a.cells == "superelement":
-        common["Superelement file"] = str(Path(a.superelement).resolve())
+    common = {**benchmark_settings(a, base), "Particle spacing": a.spacing}
     rows = []
     for k in range(a.shifts):
         # Shifts of k Δx / (shifts + 2): never a whole cell, so each run sorts differently.

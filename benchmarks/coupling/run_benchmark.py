@@ -80,20 +80,21 @@ def write_tables(out, rows):
     return lines
 
 
-def main():
+def scene_arguments(periods):
+    """The arguments of every coupled benchmark script (this one and round_off_scatter.py)."""
     p = argparse.ArgumentParser()
     p.add_argument("seiche")
     p.add_argument("out", type=Path)
     p.add_argument("--prm", type=Path, default=ROOT / "prm" / "platform_fluid.prm")
-    p.add_argument("--periods", default="5")
-    p.add_argument("--spacings", default="0.016,0.008,0.004")
-    p.add_argument("--steps", default="1e-3,5e-4,2e-3")
-    p.add_argument("--intervals", default="1e-3,2e-3,5e-3")
+    p.add_argument("--periods", default=periods)
     p.add_argument("--cells", default="rigid", choices=["rigid", "superelement"])
     p.add_argument("--superelement", default="", help="absolute path of the superelement file")
-    a = p.parse_args()
-    a.out.mkdir(parents=True, exist_ok=True)
-    base = a.prm.read_text()
+    return p
+
+
+def benchmark_settings(a, base):
+    """Settings of every benchmark run: no particle or rig output, only the fluid case, no
+    band companions, the chosen cells."""
     common = {"Periods": a.periods, "Particle output interval": "0", "Rig VTU interval": "0",
               "Solid filler comparison": "false", "Band spacing ratio": "0",
               "Band time step ratio": "0", "Band time step spacing": "run", "Model": a.cells}
@@ -101,6 +102,18 @@ def main():
         common["Band round-off runs"] = "0"
     if a.cells == "superelement":
         common["Superelement file"] = str(Path(a.superelement).resolve())
+    return common
+
+
+def main():
+    p = scene_arguments("5")
+    p.add_argument("--spacings", default="0.016,0.008,0.004")
+    p.add_argument("--steps", default="1e-3,5e-4,2e-3")
+    p.add_argument("--intervals", default="1e-3,2e-3,5e-3")
+    a = p.parse_args()
+    a.out.mkdir(parents=True, exist_ok=True)
+    base = a.prm.read_text()
+    common = benchmark_settings(a, base)
     dx0 = re.search(r"set Particle spacing\s*=\s*(\S+)", base).group(1)
     cases = [("dx", {"Particle spacing": dx}) for dx in a.spacings.split(",") if dx]
     # The probe rows cannot be closer than one multibody step (the peaks use every step).

@@ -11,18 +11,30 @@ using namespace seiche::sph;
 
 namespace
 {
-  // Still water in a small tank plus one lone fluid particle below it (the tank has no
-  // containment box, so only the domain guard sees it), 4 cm above the domain's floor.
-  std::unique_ptr<WeaklyCompressibleSPH<2>> tank_with_a_falling_particle(const double limit)
+  // Coarse water, Δx = 2 cm, with the given exclusion limit.
+  FluidParameters coarse_parameters(const double limit)
   {
     FluidParameters prm;
     prm.particle_spacing      = 0.02;
     prm.speed_of_sound        = 10.;
     prm.max_excluded_fraction = limit;
+    return prm;
+  }
+
+  RectangularTank tank_of_height(const double height)
+  {
     RectangularTank tank;
     tank.length = 0.2;
-    tank.height = 0.2;
-    auto particles = generate_tank_particles<2>(tank, prm, 0.1);
+    tank.height = height;
+    return tank;
+  }
+
+  // Still water in a small tank plus one lone fluid particle below it (the tank has no
+  // containment box, so only the domain guard sees it), 4 cm above the domain's floor.
+  std::unique_ptr<WeaklyCompressibleSPH<2>> tank_with_a_falling_particle(const double limit)
+  {
+    const FluidParameters prm       = coarse_parameters(limit);
+    auto                  particles = generate_tank_particles<2>(tank_of_height(0.2), prm, 0.1);
     particles.fluid_positions.emplace_back(0., -0.16);
     particles.fluid_densities.push_back(prm.reference_density);
     auto sph = std::make_unique<WeaklyCompressibleSPH<2>>(prm);
@@ -41,14 +53,8 @@ namespace
   // penetration guard alone sees them.
   std::unique_ptr<WeaklyCompressibleSPH<2>> particles_falling_through_a_face(const double limit)
   {
-    FluidParameters prm;
-    prm.particle_spacing      = 0.02;
-    prm.speed_of_sound        = 10.;
-    prm.max_excluded_fraction = limit;
-    RectangularTank tank;
-    tank.length = 0.2;
-    tank.height = 0.4;
-    const auto particles = generate_tank_particles<2>(tank, prm, 0.1);
+    const FluidParameters prm       = coarse_parameters(limit);
+    const auto            particles = generate_tank_particles<2>(tank_of_height(0.4), prm, 0.1);
     auto       sph       = std::make_unique<WeaklyCompressibleSPH<2>>(prm);
     sph->add_fluid({Eigen::Vector2d(0., 0.18), Eigen::Vector2d(0., 0.35)},
                    {prm.reference_density, prm.reference_density}, particles.particle_mass);
