@@ -5,7 +5,8 @@ particle) moved by fractions of Δx. The physics is unchanged; only which partic
 and so the order of the floating-point sums, differs. The spread of the peak mean(F1, F3), the
 P1 peak and the peak von Mises over these runs is the floor below which a resolution change
 (the uncertainty band's Δx and Δt_mbd companions) cannot be told from round-off in this chaotic
-flow. Writes scatter.csv and prints a Markdown table with mean, sample standard deviation and
+flow (the band-passed force amplitude shows how little the sloshing itself moves). Writes
+scatter.csv and prints a Markdown table with mean, sample standard deviation and
 range (relative to the mean).
 
 Usage: /usr/bin/python3 benchmarks/coupling/round_off_scatter.py SEICHE OUT_DIR [--spacing 0.016]
@@ -17,7 +18,8 @@ from run_benchmark import benchmark_settings, run_case, scene_arguments
 
 # Box of the tank frame that holds the tank and its walls at every sway position (A = 0.087 m).
 DOMAIN = (-0.75, -0.25, -0.2, 0.75, 0.25, 0.75)
-FIGURES = ["peak_mean_F1_F3_N", "P1_peak_Pa", "peak_von_mises_Pa"]
+FIGURES = ["peak_mean_F1_F3_N", "filtered_mean_F1_F3_amplitude_N", "P1_peak_Pa",
+           "peak_von_mises_Pa"]
 
 
 def main():

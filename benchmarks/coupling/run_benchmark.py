@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Run time against error of the coupled 2-D scene (issue 6): the main scene at several particle
 spacings Δx, multibody steps Δt_mbd (window = step) and exchange intervals H (at the default
-Δt_mbd); per run the peak mean(F1, F3) axial force, the P1 peak, the peak hot-spot von Mises,
-the fluid run's wall time and the load average when it started, written after every run as
+Δt_mbd); per run the peak mean(F1, F3) axial force (raw, and the amplitude of its dynamic part
+band-passed 0.005–4 Hz as the paper filters it, postprocess/filter_series.py), the P1 peak, the
+peak hot-spot von Mises, the fluid run's wall time and the load average when it started, written after every run as
 benchmark.csv and benchmark.md in the output folder, with each figure's change against the
 finest run of its series. Runs whose summary.json exists for the same case.prm are reused, so
 an interrupted series resumes. The solid comparison and the band's companions are off.
@@ -18,13 +19,28 @@ import json
 import os
 import re
 import subprocess
+import sys
 from pathlib import Path
 
+import numpy as np
+
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "postprocess"))
+from filter_series import FORCE_BAND, band_pass, read_csv, uniform  # noqa: E402
+
 KEYS = ["case", "series", "Particle spacing", "Multibody time step", "Exchange interval",
-        "Periods", "n_particles", "simulated_s", "peak_mean_F1_F3_N", "P1_peak_Pa",
-        "peak_von_mises_Pa", "change_mean_F1_F3", "change_P1", "change_von_mises",
+        "Periods", "n_particles", "simulated_s", "peak_mean_F1_F3_N",
+        "filtered_mean_F1_F3_amplitude_N", "P1_peak_Pa", "peak_von_mises_Pa",
+        "change_mean_F1_F3", "change_filtered_F1_F3", "change_P1", "change_von_mises",
         "fluid_wall_time_s", "load_average"]
+
+
+def filtered_amplitude(run, motion_start):
+    """Largest |band-passed mean(F1, F3)| after the start of motion (the dynamic part only)."""
+    header, data = read_csv(run / "loadcells.csv")
+    mean = 0.5 * (data[:, header.index("F1_N")] + data[:, header.index("F3_N")])
+    t, v = uniform(data[:, 0], mean[:, None], 1000.0)
+    return float(np.abs(band_pass(v, 1000.0, FORCE_BAND)[t >= motion_start, 0]).max())
 
 
 def run_case(a, base, name, series, changes):
@@ -49,7 +65,9 @@ def run_case(a, base, name, series, changes):
     s = json.loads(summary.read_text())
     return {"case": name, "series": series, **changes,
             "simulated_s": s["motion_start_s"] + (float(changes["Periods"]) + 1) * s["period_s"],
-            "peak_mean_F1_F3_N": s["peak_mean_F1_F3_N"], "P1_peak_Pa": s["P1_peak_Pa"],
+            "peak_mean_F1_F3_N": s["peak_mean_F1_F3_N"],
+            "filtered_mean_F1_F3_amplitude_N": filtered_amplitude(case / "run", s["motion_start_s"]),
+            "P1_peak_Pa": s["P1_peak_Pa"],
             "peak_von_mises_Pa": s["peak_von_mises_fluid_Pa"],
             "fluid_wall_time_s": s["fluid_wall_time_s"], "n_particles": s["n_particles"],
             "load_average": f"{load:.1f}"}
@@ -64,7 +82,9 @@ def write_tables(out, rows):
         group = [r for r in rows if r["series"] == series]
         ref = min(group, key=lambda r: float(r[finest_key(series)]))
         for r in group:
-            for key, col in [("peak_mean_F1_F3_N", "change_mean_F1_F3"), ("P1_peak_Pa", "change_P1"),
+            for key, col in [("peak_mean_F1_F3_N", "change_mean_F1_F3"),
+                             ("filtered_mean_F1_F3_amplitude_N", "change_filtered_F1_F3"),
+                             ("P1_peak_Pa", "change_P1"),
                              ("peak_von_mises_Pa", "change_von_mises")]:
                 r[col] = f"{r[key] / ref[key] - 1:+.4f}"
     with open(out / "benchmark.csv", "w", newline="") as f:
