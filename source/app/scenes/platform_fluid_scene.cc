@@ -260,12 +260,12 @@ namespace seiche::app
           const mbd::Body      &body = *system.bodies()[b];
           const Eigen::Matrix3d R    = body.configuration.orientation.toRotationMatrix();
           const Eigen::Vector3d x    = body.configuration.position;
-          cloud.positions.push_back({x.x(), x.y(), x.z()});
+          cloud.positions.push_back({{x.x(), x.y(), x.z()}});
           id.values.push_back(static_cast<double>(b));
           mass.values.push_back(body.total_mass());
-          ax.values.push_back({R(0, 0), R(1, 0), R(2, 0)});
-          ay.values.push_back({R(0, 1), R(1, 1), R(2, 1)});
-          az.values.push_back({R(0, 2), R(1, 2), R(2, 2)});
+          ax.values.push_back({{R(0, 0), R(1, 0), R(2, 0)}});
+          ay.values.push_back({{R(0, 1), R(1, 1), R(2, 1)}});
+          az.values.push_back({{R(0, 2), R(1, 2), R(2, 2)}});
         }
       cloud.scalars = {id, mass};
       cloud.vectors = {ax, ay, az};
@@ -288,9 +288,9 @@ namespace seiche::app
         {
           const Eigen::Vector3d x =
             r.peak_position + r.peak_rotation * (se.field_points.row(v).transpose() - origin);
-          cloud.positions.push_back({x.x(), x.y(), x.z()});
+          cloud.positions.push_back({{x.x(), x.y(), x.z()}});
           vm.values.push_back(mbd::von_mises(sigma.segment<6>(6 * v)));
-          disp.values.push_back({u(3 * v), u(3 * v + 1), u(3 * v + 2)});
+          disp.values.push_back({{u(3 * v), u(3 * v + 1), u(3 * v + 2)}});
         }
       cloud.scalars = {vm};
       cloud.vectors = {disp};

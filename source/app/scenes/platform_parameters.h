@@ -25,7 +25,7 @@ namespace seiche::app::platform_scene
   std::array<double, N> parse_array(const std::string &text, const std::string &entry)
   {
     const std::vector<double> v = parse_numbers(text, entry, N, N);
-    std::array<double, N>     a;
+    std::array<double, N>     a{};
     std::copy(v.begin(), v.end(), a.begin());
     return a;
   }
