@@ -35,9 +35,11 @@ KEYS = ["case", "series", "Particle spacing", "Multibody time step", "Exchange i
         "fluid_wall_time_s", "load_average"]
 
 
-def filtered_amplitude(run, motion_start):
-    """Largest |band-passed mean(F1, F3)| after the start of motion (the dynamic part only)."""
+def filtered_amplitude(run, motion_start, until=np.inf):
+    """Largest |band-passed mean(F1, F3)| after the start of motion (the dynamic part only),
+    of the series up to `until`."""
     header, data = read_csv(run / "loadcells.csv")
+    data = data[data[:, 0] <= until]
     mean = 0.5 * (data[:, header.index("F1_N")] + data[:, header.index("F3_N")])
     t, v = uniform(data[:, 0], mean[:, None], 1000.0)
     return float(np.abs(band_pass(v, 1000.0, FORCE_BAND)[t >= motion_start, 0]).max())

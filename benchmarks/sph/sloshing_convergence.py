@@ -3,18 +3,25 @@
 prm/sloshing_prescribed_2d.prm at several particle spacings, with the P1 peak and the fluid
 force amplitude on the tank and the wall time of each run.
 
-  sloshing_convergence.py SEICHE_BINARY OUTPUT_DIR DX [DX ...]   (DX in m, e.g. 0.008 0.004)
+  sloshing_convergence.py SEICHE_BINARY OUTPUT_DIR DX [DX ...] [--until T]   (DX in m)
 
 Filters as in the paper (validation.md §1): pressure band-pass 0.001-300 Hz, force 0.005-4 Hz,
 2nd-order Butterworth, zero phase (sosfiltfilt), on the 1 kHz probe series. No analytic value
 exists at resonance: differences are stated against the finest spacing run.
-A completed run already in OUTPUT_DIR/dx_DX is reused.
-Writes OUTPUT_DIR/sloshing_convergence.csv and prints a Markdown table."""
+A completed run already in OUTPUT_DIR/dx_DX is reused. With --until T nothing is run: the series
+the runs have written so far (a run stopped before its end, too long for the session) are
+compared over the common window t <= T, the filters applied to that window.
+Writes OUTPUT_DIR/sloshing_convergence.csv (with --until: sloshing_window_T.csv) and prints a
+Markdown table."""
 import csv, json, os, re, subprocess, sys
 import numpy as np
 from scipy.signal import butter, sosfiltfilt
 
-binary, out, spacings = sys.argv[1], sys.argv[2], [float(s) for s in sys.argv[3:]]
+args = sys.argv[1:]
+until = float(args[args.index('--until') + 1]) if '--until' in args else None
+if until is not None:
+    del args[args.index('--until'):args.index('--until') + 2]
+binary, out, spacings = args[0], args[1], [float(s) for s in args[2:]]
 here = os.path.dirname(os.path.abspath(__file__))
 base = open(os.path.join(here, '..', '..', 'prm', 'sloshing_prescribed_2d.prm')).read()
 os.makedirs(out, exist_ok=True)
@@ -32,13 +39,26 @@ for dx in spacings:
     with open(run + '.prm', 'w') as f:
         f.write(prm)
     done = os.path.join(run, 'summary.json')
-    if not (os.path.exists(done) and json.load(open(done)).get('status') == 'completed'):
+    finished = os.path.exists(done) and json.load(open(done)).get('status') == 'completed'
+    if until is None and not finished:
         with open(run + '.log', 'w') as log:
             subprocess.run([binary, run + '.prm', '--output', run, '--overwrite'], stdout=log,
                            stderr=subprocess.STDOUT)
-    s = json.load(open(os.path.join(run, 'summary.json')))
     p = np.genfromtxt(os.path.join(run, 'probes.csv'), delimiter=',', names=True)
     F = np.genfromtxt(os.path.join(run, 'tank_force.csv'), delimiter=',', names=True)
+    if until is not None:
+        if p['time_s'][-1] < until - 1e-3 or F['time_s'][-1] < until - 1e-3:
+            raise SystemExit('dx = %g m has reached only t = %g s' % (dx, min(p['time_s'][-1], F['time_s'][-1])))
+        p, F = p[p['time_s'] <= until], F[F['time_s'] <= until]
+        # What the summary of an unfinished run would say, from its .prm and series.
+        rest = float(re.search(r'set Rest time\s*=\s*(\S+)', prm).group(1))
+        s = dict(n_particles=0, n_steps=0, simulated_time_s=float(F['time_s'][-1]),
+                 status='window', wall_time_s=float('nan'), particle_steps_per_s=float('nan'),
+                 threads=0, motion_start_time_s=rest, n_excluded_particles=-1)
+        if finished:
+            s.update({k: v for k, v in json.load(open(done)).items() if k in ('n_particles', 'threads')})
+    else:
+        s = json.load(open(done))
     fs = 1. / np.median(np.diff(p['time_s']))
     moving = F['time_s'] >= s['motion_start_time_s']
     rows.append(dict(
@@ -53,7 +73,8 @@ for dx in spacings:
         Fx_amplitude_filtered_N=float(np.abs(band(F['Fx_N'], fs, 0.005, 4.)[moving]).max())))
     print('dx = %g m done: %s, %.0f s' % (dx, s['status'], s['wall_time_s']), flush=True)
 
-with open(os.path.join(out, 'sloshing_convergence.csv'), 'w', newline='') as f:
+name = 'sloshing_convergence.csv' if until is None else 'sloshing_window_%g.csv' % until
+with open(os.path.join(out, name), 'w', newline='') as f:
     w = csv.DictWriter(f, fieldnames=list(rows[0]))
     w.writeheader()
     w.writerows(rows)
