@@ -169,7 +169,8 @@ namespace seiche::sph
     dt_floor    = prm.min_time_step_fraction * prm.cfl * h / prm.speed_of_sound;
     initialized = true;
     initial_fluid_mass = total_fluid_mass();
-    check_state();
+    check_finite();
+    check_initial_state();
     sort_particles();
     compute_rates();
     record_wrenches(t, 0.); // the wrench at t0, with no weight in the eq. 15 average
@@ -608,7 +609,7 @@ namespace seiche::sph
     ++steps;
     place_walls(t);
     exclude_particles();
-    check_state();
+    check_finite();
     sort_particles();
     compute_rates();
     check_excluded_fraction();
@@ -630,52 +631,88 @@ namespace seiche::sph
       }
   }
 
-  // Exclusion as DualSPHysics does it (RhopOut, PosOut): a fluid particle whose density left
-  // the band, that went further than the penetration tolerance beyond a wall's inner face (a
-  // jet through a DBC wall corner in a violent impact; DualSPHysics lets such a particle run on
-  // until it leaves the domain, here it goes at once, before it disturbs the wall's density),
-  // or that left the domain box is taken out of the run and counted, its mass kept in the
-  // books. The run stops once the excluded mass passes max_excluded_fraction of the initial
-  // fluid mass (with 0: at the first such particle), checked once the step is complete so that
-  // the stopped state is consistent. NaN states are left to check_state().
+  // Why fluid particle i breaks a guard, from its state at time t and the bodies' states then:
+  // its density left the band; it left the domain box; it went further than the penetration
+  // tolerance beyond the inner face of body b (penetrated_wall + b). Wall particles: guard_kept.
+  template <int dim>
+  std::int8_t
+  WeaklyCompressibleSPH<dim>::guard_violation(const std::size_t                  i,
+                                              const std::vector<RigidBodyState> &states) const
+  {
+    if (body_of[i] >= 0)
+      return guard_kept;
+    if (rho[i] < prm.min_density_ratio * prm.reference_density ||
+        rho[i] > prm.max_density_ratio * prm.reference_density)
+      return bad_density;
+    const Point x = position(i);
+    for (int d = 0; d < dim; ++d)
+      if (x[d] < domain_lower[d] || x[d] > domain_upper[d])
+        return left_domain;
+    const double tol = prm.penetration_tolerance * prm.particle_spacing;
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      if (const auto &box = bodies[b].containment_box())
+        {
+          const Point y = DynamicBoundaryWall<dim>::body_point(states[b], x);
+          if ((y.array() < box->min().array() - tol).any() ||
+              (y.array() > box->max().array() + tol).any())
+            return std::int8_t(penetrated_wall + b);
+        }
+    return guard_kept;
+  }
+
+  template <int dim>
+  std::string WeaklyCompressibleSPH<dim>::guard_message(const std::size_t i,
+                                                        const std::int8_t reason) const
+  {
+    std::ostringstream s;
+    if (reason == bad_density)
+      s << "fluid density " << rho[i] << " kg/m^3 outside the band ["
+        << prm.min_density_ratio * prm.reference_density << ", "
+        << prm.max_density_ratio * prm.reference_density << "]";
+    else if (reason == left_domain)
+      s << "fluid particle left the domain box";
+    else
+      s << "fluid particle penetrated a wall of '" << bodies[reason - penetrated_wall].name()
+        << "' (more than " << prm.penetration_tolerance * prm.particle_spacing
+        << " m beyond its inner face)";
+    s << ", particle at (";
+    for (int d = 0; d < dim; ++d)
+      s << (d ? ", " : "") << pos[d][i];
+    s << ") m";
+    return s.str();
+  }
+
+  template <int dim>
+  std::vector<RigidBodyState> WeaklyCompressibleSPH<dim>::body_states(const double time) const
+  {
+    std::vector<RigidBodyState> states;
+    for (const auto &b : bodies)
+      states.push_back(b.state_at(time));
+    return states;
+  }
+
+  // Exclusion as DualSPHysics does it (RhopOut, PosOut): a fluid particle that breaks a guard
+  // (guard_violation: density band, domain box, or a wall penetration, a jet through a DBC
+  // wall corner in a violent impact; DualSPHysics lets such a particle run on until it leaves
+  // the domain, here it goes at once, before it disturbs the wall's density) is taken out of
+  // the run and counted, its mass kept in the books. The run stops once the excluded mass
+  // passes max_excluded_fraction of the initial fluid mass (with 0: at the first such
+  // particle), checked once the step is complete so that the stopped state is consistent.
+  // NaN states are left to check_finite().
   template <int dim>
   void WeaklyCompressibleSPH<dim>::exclude_particles()
   {
-    const double      rho_lo = prm.min_density_ratio * prm.reference_density;
-    const double      rho_hi = prm.max_density_ratio * prm.reference_density;
-    const double      tol    = prm.penetration_tolerance * prm.particle_spacing;
-    const std::size_t n      = rho.size();
-    std::vector<RigidBodyState> states;
-    for (const auto &b : bodies)
-      states.push_back(b.state_at(t));
-    enum Reason : std::int8_t { keep = 0, density, domain, penetration };
+    const std::size_t                 n      = rho.size();
+    const std::vector<RigidBodyState> states = body_states(t);
     // The tests in parallel (the containment test is a rigid transform per particle and body);
     // the rare removal below is serial.
-    exclusion_reason.assign(n, keep);
+    exclusion_reason.resize(n);
     std::size_t flagged = 0;
 #pragma omp parallel for schedule(static) reduction(+ : flagged) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
       {
-        if (body_of[i] >= 0)
-          continue;
-        Point x;
-        bool  outside = false;
-        for (int d = 0; d < dim; ++d)
-          {
-            x[d]    = pos[d][i];
-            outside = outside || x[d] < domain_lower[d] || x[d] > domain_upper[d];
-          }
-        std::int8_t reason = rho[i] < rho_lo || rho[i] > rho_hi ? density : outside ? domain : keep;
-        for (std::size_t b = 0; b < bodies.size() && reason == keep; ++b)
-          if (const auto &box = bodies[b].containment_box())
-            {
-              const Point y = DynamicBoundaryWall<dim>::body_point(states[b], x);
-              if ((y.array() < box->min().array() - tol).any() ||
-                  (y.array() > box->max().array() + tol).any())
-                reason = std::int8_t(penetration + b);
-            }
-        exclusion_reason[i] = reason;
-        flagged += reason != keep;
+        exclusion_reason[i] = guard_violation(i, states);
+        flagged += exclusion_reason[i] != guard_kept;
       }
     if (flagged == 0)
       return;
@@ -683,26 +720,13 @@ namespace seiche::sph
     std::size_t kept = 0;
     for (std::size_t i = 0; i < n; ++i)
       {
-        if (const std::int8_t reason = exclusion_reason[i]; reason != keep)
+        if (const std::int8_t reason = exclusion_reason[i]; reason != guard_kept)
           {
-            std::ostringstream s;
-            if (reason == density)
-              s << "fluid density " << rho[i] << " kg/m^3 outside the band [" << rho_lo << ", "
-                << rho_hi << "]";
-            else if (reason == domain)
-              s << "fluid particle left the domain box";
-            else
-              s << "fluid particle penetrated a wall of '" << bodies[reason - penetration].name()
-                << "' (more than " << tol << " m beyond its inner face)";
-            s << ", particle at (";
-            for (int d = 0; d < dim; ++d)
-              s << (d ? ", " : "") << pos[d][i];
-            s << ") m";
-            ++(reason == density ? excluded.density :
-               reason == domain  ? excluded.domain : excluded.penetration);
+            ++(reason == bad_density ? excluded.density :
+               reason == left_domain ? excluded.domain : excluded.penetration);
             excluded.mass += m[i];
             excluded.last_time   = t;
-            excluded.last_reason = s.str();
+            excluded.last_reason = guard_message(i, reason);
             continue;
           }
         if (kept != i)
@@ -746,59 +770,40 @@ namespace seiche::sph
       }
   }
 
+  // The start must be sound: a fluid particle that breaks a guard stops the run before its
+  // first step (a set-up error, not spray to exclude).
   template <int dim>
-  void WeaklyCompressibleSPH<dim>::check_state() const
+  void WeaklyCompressibleSPH<dim>::check_initial_state() const
   {
-    const std::size_t n = rho.size();
-    const double      rho_lo = prm.min_density_ratio * prm.reference_density;
-    const double      rho_hi = prm.max_density_ratio * prm.reference_density;
-    const double      tol    = prm.penetration_tolerance * prm.particle_spacing;
-    std::vector<RigidBodyState> states;
-    for (const auto &b : bodies)
-      states.push_back(b.state_at(t));
+    const std::vector<RigidBodyState> states = body_states(t);
+    for (std::size_t i = 0; i < rho.size(); ++i)
+      if (const std::int8_t reason = guard_violation(i, states); reason != guard_kept)
+        throw SimulationStopped(t, guard_message(i, reason));
+  }
 
-    std::size_t bad_value = n, bad_density = n, penetrated = n;
-#pragma omp parallel for reduction(min : bad_value, bad_density, penetrated) if (n >= parallel_threshold)
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::check_finite() const
+  {
+    const std::size_t n         = rho.size();
+    std::size_t       bad_value = n;
+#pragma omp parallel for reduction(min : bad_value) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
       {
-        Point x;
-        bool  finite = std::isfinite(rho[i]);
+        bool finite = std::isfinite(rho[i]);
         for (int d = 0; d < dim; ++d)
-          {
-            x[d]   = pos[d][i];
-            finite = finite && std::isfinite(pos[d][i]) && std::isfinite(vel[d][i]);
-          }
+          finite = finite && std::isfinite(pos[d][i]) && std::isfinite(vel[d][i]);
         if (!finite)
           bad_value = std::min(bad_value, i);
-        if (body_of[i] >= 0)
-          continue;
-        if (finite && (rho[i] < rho_lo || rho[i] > rho_hi))
-          bad_density = std::min(bad_density, i);
-        for (std::size_t b = 0; b < bodies.size(); ++b)
-          if (const auto &box = bodies[b].containment_box())
-            {
-              const Point y = DynamicBoundaryWall<dim>::body_point(states[b], x);
-              if ((y.array() < box->min().array() - tol).any() ||
-                  (y.array() > box->max().array() + tol).any())
-                penetrated = std::min(penetrated, i);
-            }
       }
-    const auto where = [&](const std::size_t i) {
-      std::ostringstream s;
-      s << "particle at (";
-      for (int d = 0; d < dim; ++d)
-        s << (d ? ", " : "") << pos[d][i];
-      s << ") m";
-      return s.str();
-    };
     if (bad_value < n)
-      throw SimulationStopped(t, "NaN or infinite state, " + where(bad_value));
-    if (bad_density < n)
-      throw SimulationStopped(t, "fluid density " + std::to_string(rho[bad_density]) +
-                                   " kg/m^3 outside the band [" + std::to_string(rho_lo) + ", " +
-                                   std::to_string(rho_hi) + "], " + where(bad_density));
-    if (penetrated < n)
-      throw SimulationStopped(t, "fluid particle penetrated a wall, " + where(penetrated));
+      {
+        std::ostringstream s;
+        s << "NaN or infinite state, particle at (";
+        for (int d = 0; d < dim; ++d)
+          s << (d ? ", " : "") << pos[d][bad_value];
+        s << ") m";
+        throw SimulationStopped(t, s.str());
+      }
   }
 
   template <int dim>

@@ -53,8 +53,8 @@ namespace seiche::sph
 
     /// Exclusion (DualSPHysics "particles excluded", RhopOut and PosOut): a fluid particle whose
     /// density leaves the band above, that penetrates a wall or that leaves the domain box, is
-    /// removed from the run and counted; the run stops once the excluded mass exceeds this fraction of the initial
-    /// fluid mass. 0 stops at the first such particle.
+    /// removed from the run and counted; the run stops once the excluded mass exceeds this
+    /// fraction of the initial fluid mass. 0 stops at the first such particle.
     double max_excluded_fraction = 0.;
 
     template <int dim>

@@ -149,9 +149,16 @@ namespace seiche::sph
     void compute_rates_with(const Kernel &kernel);
     void   record_wrenches(double time, double dt);
     double stable_time_step() const;
-    void   check_state() const;
-    void   exclude_particles();
-    void   check_excluded_fraction() const;
+
+    /// Guards: why a fluid particle breaks one (guard_kept: none; penetrated_wall + b: body b's wall).
+    enum GuardViolation : std::int8_t { guard_kept = 0, bad_density, left_domain, penetrated_wall };
+    std::int8_t guard_violation(std::size_t i, const std::vector<RigidBodyState> &states) const;
+    std::string guard_message(std::size_t i, std::int8_t reason) const;
+    std::vector<RigidBodyState> body_states(double time) const;
+    void check_initial_state() const;
+    void check_finite() const;
+    void exclude_particles();
+    void check_excluded_fraction() const;
 
     FluidParameters     prm;
     TaitEquationOfState eos;
@@ -183,7 +190,7 @@ namespace seiche::sph
     std::vector<double>       scratch_double;
     std::vector<float>        scratch_float;
     std::vector<std::int32_t> scratch_int;
-    /// Per particle, why exclude_particles() removes it this step (0: kept).
+    /// Per particle, why exclude_particles() removes it this step (GuardViolation).
     std::vector<std::int8_t> exclusion_reason;
 
     double        t = 0, dt_last = 0, dt_floor = 0;
