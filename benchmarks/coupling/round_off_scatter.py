@@ -10,16 +10,21 @@ scatter.csv and prints a Markdown table with mean, sample standard deviation and
 range (relative to the mean).
 
 Usage: /usr/bin/python3 benchmarks/coupling/round_off_scatter.py SEICHE OUT_DIR [--spacing 0.016]
-       [--shifts 5] [--periods 1] [--cells rigid|superelement] [--superelement FILE]"""
+       [--shifts 5] [--periods 1] [--cells rigid|superelement] [--superelement FILE]
+       [--set 'ENTRY=VALUE' ...]"""
 import csv
+import re
 import statistics
 
 from run_benchmark import benchmark_settings, run_case, scene_arguments
 
 # Box of the tank frame that holds the tank and its walls at every sway position (A = 0.087 m).
 DOMAIN = (-0.75, -0.25, -0.2, 0.75, 0.25, 0.75)
+# The raw extreme, and the statistics a verdict may judge instead (per-period mean, raw and
+# low-passed below the first rig mode; the Gumbel return level for the run's duration).
 FIGURES = ["peak_mean_F1_F3_N", "filtered_mean_F1_F3_amplitude_N", "P1_peak_Pa",
-           "peak_von_mises_Pa"]
+           "peak_von_mises_Pa", "period_peak_mean_fluid_Pa",
+           "period_peak_mean_low_passed_fluid_Pa", "design_stress_Pa"]
 
 
 def main():
@@ -36,7 +41,8 @@ def main():
         s = k * float(a.spacing) / (a.shifts + 2)
         box = [DOMAIN[0] - s, DOMAIN[1], DOMAIN[2] - s, DOMAIN[3], DOMAIN[4], DOMAIN[5]]
         changes = {**common, "Fluid domain": ", ".join(f"{v:.6f}" for v in box)}
-        name = f"dx{a.spacing}_shift{k}_T{a.periods}_{a.cells}"
+        tag = "".join("_" + re.sub(r"[^A-Za-z0-9.]+", "", x) for x in a.set)
+        name = f"dx{a.spacing}_shift{k}_T{a.periods}_{a.cells}{tag}"
         rows.append({"shift_m": s, **run_case(a, base, name, "scatter", changes)})
         print(f"{name}: " + ", ".join(f"{f} {rows[-1][f]:.5g}" for f in FIGURES), flush=True)
     with open(a.out / "scatter.csv", "w", newline="") as f:

@@ -71,6 +71,10 @@ def run_case(a, base, name, series, changes):
             "filtered_mean_F1_F3_amplitude_N": filtered_amplitude(case / "run", s["motion_start_s"]),
             "P1_peak_Pa": s["P1_peak_Pa"],
             "peak_von_mises_Pa": s["peak_von_mises_fluid_Pa"],
+            "design_stress_Pa": s.get("design_stress_Pa", float("nan")),
+            "period_peak_mean_fluid_Pa": s.get("period_peak_mean_fluid_Pa", float("nan")),
+            "period_peak_mean_low_passed_fluid_Pa":
+                s.get("period_peak_mean_low_passed_fluid_Pa", float("nan")),
             "fluid_wall_time_s": s["fluid_wall_time_s"], "n_particles": s["n_particles"],
             "load_average": f"{load:.1f}"}
 
@@ -111,6 +115,9 @@ def scene_arguments(periods):
     p.add_argument("--periods", default=periods)
     p.add_argument("--cells", default="rigid", choices=["rigid", "superelement"])
     p.add_argument("--superelement", default="", help="absolute path of the superelement file")
+    p.add_argument("--set", action="append", default=[], metavar="ENTRY=VALUE",
+                   help="a further .prm entry for every run (repeatable), e.g. "
+                        "'Rig damping ratio=0.008'")
     return p
 
 
@@ -124,6 +131,11 @@ def benchmark_settings(a, base):
         common["Band round-off runs"] = "0"
     if a.cells == "superelement":
         common["Superelement file"] = str(Path(a.superelement).resolve())
+        if "set Reduction parameter file" in base:  # the given file is used as it is
+            common["Reduction parameter file"] = ""
+    for item in a.set:
+        entry, _, value = item.partition("=")
+        common[entry.strip()] = value.strip()
     return common
 
 

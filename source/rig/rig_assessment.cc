@@ -14,22 +14,51 @@ namespace seiche::rig
       throw std::invalid_argument("Load cells/Side load limit: expected a fraction >= 0");
   }
 
+  JudgedStress judged_stress(const double peak_von_mises, const std::optional<PeriodPeaks> &peaks,
+                             const DesignStressRule rule)
+  {
+    JudgedStress j;
+    j.value               = peak_von_mises;
+    const bool has_design = peaks && peaks->design;
+    if (rule == DesignStressRule::gumbel && !has_design)
+      throw std::invalid_argument("Assessment/Design stress = gumbel: expected a run with "
+                                  "stresses and at least 3 full periods of varying peaks");
+    if (rule != DesignStressRule::maximum && has_design)
+      {
+        const assessment::DesignValue &d = *peaks->design;
+        j.rule             = DesignStressRule::gumbel;
+        j.value            = d.value;
+        j.statistical_band = (d.upper - d.value) / d.value;
+      }
+    return j;
+  }
+
+  namespace
+  {
+    std::optional<PeriodPeaks> peaks_of(const RunResult &run, const MotionSchedule &schedule,
+                                        const AssessmentCriteria &criteria)
+    {
+      if (run.has_stress && schedule.n_periods >= 1)
+        return period_peaks(run, schedule, criteria.statistics);
+      return std::nullopt;
+    }
+  } // namespace
+
+  JudgedStress judged_stress(const RunResult &run, const MotionSchedule &schedule,
+                             const AssessmentCriteria &criteria)
+  {
+    return judged_stress(run.peak_von_mises, peaks_of(run, schedule, criteria), criteria.design_stress);
+  }
+
   RigAssessment assess_rig(const RunResult &run, const MotionSchedule &schedule, const double band,
                            const AssessmentCriteria &criteria)
   {
     RigAssessment a;
-    if (run.has_stress && schedule.n_periods >= 1)
-      a.peaks = period_peaks(run, schedule, criteria.statistics);
-    a.design_stress = run.peak_von_mises;
-    if (criteria.design_stress == DesignStressRule::gumbel)
-      {
-        if (!a.peaks || !a.peaks->design)
-          throw std::invalid_argument("Assessment/Design stress = gumbel: expected a run with "
-                                      "stresses and at least 3 full periods of varying peaks");
-        const assessment::DesignValue &d = *a.peaks->design;
-        a.design_stress    = d.value;
-        a.statistical_band = (d.upper - d.value) / d.value;
-      }
+    a.peaks                = peaks_of(run, schedule, criteria);
+    const JudgedStress j   = judged_stress(run.peak_von_mises, a.peaks, criteria.design_stress);
+    a.rule                 = j.rule;
+    a.design_stress        = j.value;
+    a.statistical_band     = j.statistical_band;
     a.verdict  = assessment::judge_stress(criteria.strength, a.design_stress, band + a.statistical_band);
     a.axial_ok = run.peak_axial <= criteria.cell.rated_capacity;
     a.side_ok  = run.peak_side <= criteria.cell.side_load_limit * criteria.cell.rated_capacity;

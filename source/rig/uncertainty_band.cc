@@ -93,20 +93,21 @@ namespace seiche::rig
 
   template <int dim>
   UncertaintyBand compute_uncertainty_band(const FluidRunSettings &run, const BandSettings &band,
-                                           const RunResult &this_run)
+                                           const RunResult &this_run, const BandStatistic &statistic)
   {
     UncertaintyBand b;
     if (!band.any())
       return b;
-    const double peak = this_run.peak_von_mises;
+    const double peak = statistic.of(this_run);
     b.runs.push_back({"this run", run.fluid.particle_spacing, run.coupling.multibody_time_step,
-                      peak, this_run.peak_mean_f13, this_run.wall_time});
+                      this_run.peak_von_mises, this_run.peak_mean_f13, this_run.wall_time, peak});
     const auto companion = [&](const FluidRunSettings &v, const std::string &what) {
-      const FluidRunResult r = run_fluid<dim>(v);
+      const FluidRunResult r      = run_fluid<dim>(v);
+      const double         judged = statistic.of(r);
       b.runs.push_back({what, v.fluid.particle_spacing, v.coupling.multibody_time_step,
-                        r.peak_von_mises, r.peak_mean_f13, r.wall_time});
+                        r.peak_von_mises, r.peak_mean_f13, r.wall_time, judged});
       b.companions_wall_time += r.wall_time;
-      return r.peak_von_mises;
+      return judged;
     };
     std::vector<std::string> parts;
     double                   spacing_peak = 0;
@@ -142,7 +143,7 @@ namespace seiche::rig
                         " shifted cell grids: " + number(100 * b.round_off) + " %");
       }
     b.band = std::max(b.spacing, 0.) + std::max(b.time_step, 0.) + std::max(b.round_off, 0.);
-    b.description = "change of the peak von Mises, " + parts.front();
+    b.description = "change of the " + statistic.name + ", " + parts.front();
     for (std::size_t k = 1; k < parts.size(); ++k)
       b.description += "; " + parts[k];
     b.description += parts.size() > 1 ? " (added)" : "";
@@ -157,8 +158,8 @@ namespace seiche::rig
                                             const std::vector<sph::RigidBodyState> &);
   template void validate_band_companions<3>(const FluidRunSettings &, const BandSettings &,
                                             const std::vector<sph::RigidBodyState> &);
-  template UncertaintyBand compute_uncertainty_band<2>(const FluidRunSettings &,
-                                                       const BandSettings &, const RunResult &);
-  template UncertaintyBand compute_uncertainty_band<3>(const FluidRunSettings &,
-                                                       const BandSettings &, const RunResult &);
+  template UncertaintyBand compute_uncertainty_band<2>(const FluidRunSettings &, const BandSettings &,
+                                                       const RunResult &, const BandStatistic &);
+  template UncertaintyBand compute_uncertainty_band<3>(const FluidRunSettings &, const BandSettings &,
+                                                       const RunResult &, const BandStatistic &);
 } // namespace seiche::rig

@@ -87,6 +87,7 @@ TEST(PeriodPeaks, VerdictJudgesTheRuleChosen)
   c.sn.ultimate_strength = 505e6;
   const rig::RunResult run = synthetic_run();
 
+  c.design_stress                  = rig::DesignStressRule::maximum;
   const rig::RigAssessment maximum = rig::assess_rig(run, schedule(), 0.05, c);
   EXPECT_DOUBLE_EQ(maximum.verdict.peak_von_mises, 23e6);
   EXPECT_DOUBLE_EQ(maximum.verdict.band, 0.05);
@@ -100,7 +101,19 @@ TEST(PeriodPeaks, VerdictJudgesTheRuleChosen)
   EXPECT_NEAR(g.verdict.band, 0.05 + (d.upper - d.value) / d.value, 1e-14);
   EXPECT_GT(g.statistical_band, 0);
 
+  EXPECT_TRUE(g.rule == rig::DesignStressRule::gumbel);
+
   rig::MotionSchedule two = schedule();
   two.n_periods           = 2;
   EXPECT_THROW(rig::assess_rig(run, two, 0, c), std::invalid_argument);
+
+  // The automatic rule: the Gumbel value from 3 periods on, the largest peak below.
+  c.design_stress = rig::DesignStressRule::automatic;
+  const rig::RigAssessment automatic = rig::assess_rig(run, schedule(), 0.05, c);
+  EXPECT_TRUE(automatic.rule == rig::DesignStressRule::gumbel);
+  EXPECT_DOUBLE_EQ(automatic.verdict.peak_von_mises, d.value);
+  const rig::RigAssessment short_run = rig::assess_rig(run, two, 0.05, c);
+  EXPECT_TRUE(short_run.rule == rig::DesignStressRule::maximum);
+  EXPECT_DOUBLE_EQ(short_run.verdict.peak_von_mises, 23e6);
+  EXPECT_DOUBLE_EQ(short_run.statistical_band, 0);
 }

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 
 #include "tank_setup.h"
 
@@ -19,85 +20,112 @@ using namespace seiche::sph;
 
 namespace
 {
-  constexpr double g = seiche::physical_constants::gravity, a = 0.3 * g, rho0 = 1000.;
+  constexpr double g = seiche::physical_constants::gravity, rho0 = 1000.;
   constexpr double length = 0.3, depth = 0.1, dx = 0.005;
 
-  /// Surface height above x (tank frame) at rest relative to the tank, for a mean depth d.
-  double tilted_surface(const double x, const double d) { return d - a / g * x; }
+  /// Surface height above x (tank frame) at rest relative to a tank accelerated by a, for a
+  /// mean depth d.
+  double tilted_surface(const double x, const double d, const double a) { return d - a / g * x; }
 
-  RigidBodyState accelerated(const double t)
+  /// Time averages over [0.3, 0.6] s (the acoustic ringing of the start averages out) of the
+  /// surface at three stations and of the pressure at probes 20 mm above the bottom, at least
+  /// 40 mm from a wall and 55 mm below the surface, in the tank accelerated by a along x.
+  struct TankAverages
   {
-    RigidBodyState s;
-    s.position = Eigen::Vector3d(0.5 * a * t * t, 0., 0.);
-    s.velocity = Eigen::Vector3d(a * t, 0., 0.);
-    return s;
+    std::array<double, 3> surface{}, pressure{};
+    std::size_t           excluded = 0;
+  };
+  constexpr std::array<double, 3> x_probe{-0.075, 0., 0.075};
+  constexpr double                z_probe = 0.02;
+
+  TankAverages run_tank(const double a)
+  {
+    const double    end_time = 0.6, average_from = 0.3;
+    FluidParameters prm;
+    prm.particle_spacing  = dx;
+    prm.speed_of_sound    = 10. * std::sqrt(g * tilted_surface(-0.5 * length, depth, 0.3 * g));
+    prm.density_diffusion = DensityDiffusion::fourtakas;
+    RectangularTank tank;
+    tank.length = length;
+    tank.height = 0.2;
+    auto sph    = test_support::make_tank_simulation<2>(
+      prm, tank, [a](const Eigen::Vector2d &p) { return p[1] < tilted_surface(p[0], depth, a); });
+    sph->body(0).set_prescribed_motion([a](const double t) {
+      RigidBodyState s;
+      s.position = Eigen::Vector3d(0.5 * a * t * t, 0., 0.);
+      s.velocity = Eigen::Vector3d(a * t, 0., 0.);
+      return s;
+    });
+    sph->set_domain(Eigen::Vector2d(-0.25, -0.1), Eigen::Vector2d(0.25 + 0.5 * a * end_time * end_time, 0.3));
+    sph->initialize(0.);
+
+    TankAverages r;
+    int          samples = 0;
+    for (double t = average_from; t <= end_time + 1e-9; t += 0.02, ++samples)
+      {
+        sph->advance_to(t);
+        for (int k = 0; k < 3; ++k)
+          {
+            r.surface[k] += ElevationProbe<2>(Eigen::Vector2d(x_probe[k], 0.), 0.2).measure(*sph);
+            r.pressure[k] += PressureProbe<2>(Eigen::Vector2d(x_probe[k], z_probe)).measure(*sph);
+          }
+      }
+    for (int k = 0; k < 3; ++k)
+      {
+        r.surface[k] /= samples;
+        r.pressure[k] /= samples;
+      }
+    r.excluded = sph->excluded_particles().count();
+    return r;
+  }
+
+  /// ρ0 |g − a| × the depth normal to the tilted plane through the measured surface at the
+  /// centre, at probe k.
+  double hydrostatic_pressure(const TankAverages &r, const int k, const double a)
+  {
+    const double cos_theta    = g / std::hypot(g, a);
+    const double normal_depth = (tilted_surface(x_probe[k], r.surface[1], a) - z_probe) * cos_theta;
+    return rho0 * std::hypot(g, a) * normal_depth;
   }
 } // namespace
 
 TEST(AcceleratedTank, TiltedHydrostaticState)
 {
-  const double    end_time = 0.6, average_from = 0.3;
-  FluidParameters prm;
-  prm.particle_spacing  = dx;
-  prm.speed_of_sound    = 10. * std::sqrt(g * tilted_surface(-0.5 * length, depth));
-  prm.density_diffusion = DensityDiffusion::fourtakas;
-  RectangularTank tank;
-  tank.length = length;
-  tank.height = 0.2;
-  auto sph    = test_support::make_tank_simulation<2>(
-    prm, tank, [](const Eigen::Vector2d &p) { return p[1] < tilted_surface(p[0], depth); });
-  sph->body(0).set_prescribed_motion(accelerated);
-  // The tank travels ½ a t² = 0.53 m along x.
-  sph->set_domain(Eigen::Vector2d(-0.25, -0.1), Eigen::Vector2d(0.25 + 0.5 * a * end_time * end_time, 0.3));
-  sph->initialize(0.);
-
-  // Time averages over [average_from, end_time] (the acoustic ringing of the start averages
-  // out): the surface at three stations, the pressure at probes 20 mm above the bottom, at
-  // least 40 mm from a wall and 55 mm below the surface.
-  const std::array<double, 3> x_probe{-0.075, 0., 0.075};
-  const double                z_probe = 0.02;
-  std::array<double, 3>       surface{}, pressure{};
-  int                         samples = 0;
-  for (double t = average_from; t <= end_time + 1e-9; t += 0.02, ++samples)
-    {
-      sph->advance_to(t);
-      for (int k = 0; k < 3; ++k)
-        {
-          surface[k] += ElevationProbe<2>(Eigen::Vector2d(x_probe[k], 0.), 0.2).measure(*sph);
-          pressure[k] += PressureProbe<2>(Eigen::Vector2d(x_probe[k], z_probe)).measure(*sph);
-        }
-    }
-  for (int k = 0; k < 3; ++k)
-    {
-      surface[k] /= samples;
-      pressure[k] /= samples;
-    }
+  const double       a   = 0.3 * g;
+  const TankAverages acc = run_tank(a), rest = run_tank(0.);
 
   // Tilt: tan θ = a/g from the two outer stations.
-  const double tan_theta = (surface[0] - surface[2]) / (x_probe[2] - x_probe[0]);
+  const double tan_theta = (acc.surface[0] - acc.surface[2]) / (x_probe[2] - x_probe[0]);
   EXPECT_NEAR(tan_theta, a / g, 0.03 * a / g);
 
-  // Pressure: ρ0 |g − a| × the depth normal to the tilted plane through the measured surface
-  // at the centre. At Δx = 5 mm the SPH pressure lies 1.4–2.2 % above it, as it lies 2.3 %
-  // above ρ0 g × depth in the same tank at rest (a = 0): an offset of the resolution, not of
-  // the acceleration, hence 2.5 % (the at-rest tank test allows 3 %).
-  const double cos_theta = g / std::hypot(g, a);
+  // Pressure. At Δx = 5 mm the SPH pressure of this tank at rest lies about 2 % above
+  // ρ0 g × depth: an offset of the resolution (the at-rest tank test allows 3 %), hence 2.5 %
+  // on the absolute value. Relative to that same run at rest, the accelerated pressure must
+  // follow ρ0 |g − a| δ within 1 %: the part the tank-frame correction is responsible for.
   for (int k = 0; k < 3; ++k)
     {
-      const double normal_depth = (tilted_surface(x_probe[k], surface[1]) - z_probe) * cos_theta;
-      const double expected     = rho0 * std::hypot(g, a) * normal_depth;
-      EXPECT_NEAR(pressure[k], expected, 0.025 * expected) << "x = " << x_probe[k];
+      const double expected = hydrostatic_pressure(acc, k, a);
+      EXPECT_NEAR(acc.pressure[k], expected, 0.025 * expected) << "x = " << x_probe[k];
+      const double rest_ratio = rest.pressure[k] / hydrostatic_pressure(rest, k, 0.);
+      EXPECT_NEAR(acc.pressure[k] / expected, rest_ratio, 0.01) << "x = " << x_probe[k];
     }
   // Nothing left the run.
-  EXPECT_EQ(sph->excluded_particles().count(), 0u);
+  EXPECT_EQ(acc.excluded, std::size_t{0});
+  EXPECT_EQ(rest.excluded, std::size_t{0});
 }
 
 // The tank's acceleration the correction uses: exact for a prescribed constant acceleration
 // (central difference of the velocity), Δv/Δt between two states set by a caller.
 TEST(AcceleratedTank, BodyAcceleration)
 {
+  const double           a = 0.3 * g;
   DynamicBoundaryWall<2> wall("tank", {Eigen::Vector2d::Zero()}, RigidBodyState());
-  wall.set_prescribed_motion(accelerated);
+  wall.set_prescribed_motion([a](const double t) {
+    RigidBodyState s;
+    s.position = Eigen::Vector3d(0.5 * a * t * t, 0., 0.);
+    s.velocity = Eigen::Vector3d(a * t, 0., 0.);
+    return s;
+  });
   EXPECT_NEAR(wall.acceleration_at(0.4).x(), a, 1e-6 * a);
   EXPECT_NEAR(wall.acceleration_at(0.4).z(), 0., 1e-9);
 

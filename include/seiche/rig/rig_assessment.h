@@ -30,11 +30,16 @@ namespace seiche::rig
 
   /// The stress the verdict judges: `maximum`, the largest hot-spot peak after the ramp (one
   /// extreme, which round-off alone moves by several per cent); `gumbel`, the return level of
-  /// the per-period peaks for `statistics.test_duration`, its interval the statistical band.
+  /// the per-period peaks for `statistics.test_duration`, its interval the statistical band;
+  /// `automatic`, `gumbel` where the run has at least 3 full periods of varying peaks, else
+  /// `maximum` (a strictly periodic run, a short one). On the main scene's 5 periods the
+  /// Gumbel value moves by 1.6 % (std) under round-off, the maximum by 5.6 %
+  /// (benchmarks/coupling/README.md).
   enum class DesignStressRule
   {
     maximum,
-    gumbel
+    gumbel,
+    automatic
   };
 
   struct AssessmentCriteria
@@ -43,7 +48,7 @@ namespace seiche::rig
     CellRating                   cell;
     assessment::BoltProperties   bolt;
     assessment::SnCurve          sn;
-    DesignStressRule             design_stress = DesignStressRule::maximum;
+    DesignStressRule             design_stress = DesignStressRule::automatic;
     PeriodPeakSettings           statistics;
   };
 
@@ -60,11 +65,30 @@ namespace seiche::rig
     /// The judged stress (Pa) and the relative band added for its statistical interval
     /// ((upper − value)/value; 0 for the maximum rule).
     double                                 design_stress = 0, statistical_band = 0;
+    /// The rule applied: `maximum` or `gumbel` (what `automatic` resolved to).
+    DesignStressRule                       rule = DesignStressRule::maximum;
   };
+
+  /// The stress a rule judges in a run, with the rule applied and the relative statistical
+  /// band of the Gumbel rule ((upper − value)/value; 0 for the maximum).
+  struct JudgedStress
+  {
+    double           value = 0, statistical_band = 0;
+    DesignStressRule rule  = DesignStressRule::maximum;
+  };
+
+  /// `peaks`: the run's per-period peaks, if it has them. Throws std::invalid_argument for the
+  /// Gumbel rule without a design value (fewer than 3 periods, or peaks that do not vary).
+  JudgedStress judged_stress(double peak_von_mises, const std::optional<PeriodPeaks> &peaks,
+                             DesignStressRule rule);
+
+  /// The same from a run: its per-period peaks computed with `criteria.statistics`.
+  JudgedStress judged_stress(const RunResult &run, const MotionSchedule &schedule,
+                             const AssessmentCriteria &criteria);
 
   /// `band`: the relative uncertainty band of the peak stress from companion runs (0 when none
   /// was computed). The Gumbel rule throws std::invalid_argument when the run has fewer than
-  /// 3 full periods or peaks that do not vary.
+  /// 3 full periods or peaks that do not vary; the automatic rule then judges the maximum.
   RigAssessment assess_rig(const RunResult &run, const MotionSchedule &schedule, double band,
                            const AssessmentCriteria &criteria);
 } // namespace seiche::rig

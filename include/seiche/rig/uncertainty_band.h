@@ -1,5 +1,7 @@
-// The uncertainty band of a coupled run's peak stress, from companion runs: the relative
-// change of the peak von Mises against a companion at a coarser Δx, plus its change between
+// The uncertainty band of a coupled run's judged stress (the statistic the verdict judges:
+// the peak von Mises, or the Gumbel design stress of the per-period peaks), from companion
+// runs: the relative change of that statistic against a companion at a coarser Δx, plus its
+// change between
 // two Δt_mbd (the exchange interval scaled alike), plus the largest change over companions on
 // cell grids shifted by fractions of Δx (the same physics, only the order of the floating-
 // point sums changed: the round-off scatter that the chaotic wall impacts amplify). The parts
@@ -9,6 +11,7 @@
 
 #include <seiche/rig/fluid_run.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +36,14 @@ namespace seiche::rig
   {
     std::string what;
     double      spacing = 0, time_step = 0, peak_von_mises = 0, peak_mean_f13 = 0, wall_time = 0;
+    double      judged_stress = 0; ///< the band's statistic of this run (Pa)
+  };
+
+  /// The statistic the band compares between runs, named for the report.
+  struct BandStatistic
+  {
+    std::string                              name;
+    std::function<double(const RunResult &)> of;
   };
 
   struct UncertaintyBand
@@ -67,8 +78,8 @@ namespace seiche::rig
   void validate_band_companions(const FluidRunSettings &run, const BandSettings &band,
                                 const std::vector<sph::RigidBodyState> &poses);
 
-  /// Runs the companions and forms the band around `this_run`.
+  /// Runs the companions and forms the band of `statistic` around `this_run`.
   template <int dim>
   UncertaintyBand compute_uncertainty_band(const FluidRunSettings &run, const BandSettings &band,
-                                           const RunResult &this_run);
+                                           const RunResult &this_run, const BandStatistic &statistic);
 } // namespace seiche::rig

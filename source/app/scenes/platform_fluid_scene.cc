@@ -255,7 +255,13 @@ namespace seiche::app
           if (superelement)
             platform_scene::write_peak_cell(*superelement, *s.solid, out / "solid" / "peak_cell.vtu");
         }
-      s.band       = rig::compute_uncertainty_band<dim>(s.settings, band, s.fluid);
+      // The band compares the statistic the verdict judges, run by run.
+      const rig::MotionSchedule &schedule = s.settings.rig.schedule;
+      const rig::BandStatistic   judged{
+        rig::judged_stress(s.fluid, schedule, s.criteria).rule == rig::DesignStressRule::gumbel ?
+          "Gumbel design stress" : "peak von Mises",
+        [&](const rig::RunResult &r) { return rig::judged_stress(r, schedule, s.criteria).value; }};
+      s.band       = rig::compute_uncertainty_band<dim>(s.settings, band, s.fluid, judged);
       s.assessment = rig::assess_rig(s.fluid, s.settings.rig.schedule, std::max(s.band.band, 0.), s.criteria);
       timer.stop();
       s.wall_time = timer.wall_time();

@@ -106,11 +106,12 @@ namespace seiche::app::platform_scene
                       "Flexible cells: stiffness proportional, C = (2ζ/ω₁) K, the Damping ratio "
                       "at the cell's first mode and rising with frequency; modal, C = M Φ "
                       "diag(2ζω_i) Φᵀ M, the Damping ratio in every mode of the superelement.");
-    prm.declare_entry("Rig damping ratio", "0", Double(0, 1),
+    prm.declare_entry("Rig damping ratio", "0.008", Double(0, 1),
                       "Rayleigh damping αM + βK of the cells, jig, tank and cargo relative to "
                       "the top plate, this ζ at two of the rig's modes; 0: none. For bolted "
                       "steel, 0.008: EN 1991-1-4:2005 Annex F, Table F.2, logarithmic decrement "
-                      "δ_s = 0.05 for steel structures with ordinary bolts, ζ = δ_s/(2π).");
+                      "δ_s = 0.05 for steel bridges with ordinary bolts (0.03 with "
+                      "high-resistance bolts, 0.02 welded), ζ = δ_s/(2π).");
     prm.declare_entry("Rig damping modes", "1, 2", numbers_pattern(2, 2),
                       "The two rig modes (counted from 1, as in report.md's Rig modes table) "
                       "where the Rig damping ratio is set.");
@@ -281,12 +282,14 @@ namespace seiche::app::platform_scene
   {
     using dealii::Patterns::Double;
     using dealii::Patterns::Selection;
-    prm.declare_entry("Design stress", "maximum", Selection("maximum|gumbel"),
+    prm.declare_entry("Design stress", "auto", Selection("auto|gumbel|maximum"),
                       "The stress the verdict judges. maximum: the largest hot-spot peak after "
                       "the ramp (an extreme value, which round-off moves by several per cent). "
                       "gumbel: the return level for the Test duration of a Gumbel law fitted "
                       "to the per-period peaks by maximum likelihood (Coles 2001, §3.3), its "
-                      "confidence interval's upper half added to the band; at least 3 periods.");
+                      "confidence interval's upper half added to the band; at least 3 periods. "
+                      "auto: gumbel where the run has at least 3 periods of varying peaks, "
+                      "else maximum.");
     prm.declare_entry("Test duration", "0", Double(0),
                       "Design stress = gumbel: the test the return level is for (s); 0: the "
                       "run's periods after the ramp.");
@@ -301,8 +304,10 @@ namespace seiche::app::platform_scene
                                       const rig::MotionSchedule &schedule,
                                       rig::AssessmentCriteria   &criteria)
   {
-    criteria.design_stress = prm.get("Design stress") == "gumbel" ? rig::DesignStressRule::gumbel :
-                                                                   rig::DesignStressRule::maximum;
+    const std::string rule = prm.get("Design stress");
+    criteria.design_stress = rule == "gumbel"  ? rig::DesignStressRule::gumbel :
+                             rule == "maximum" ? rig::DesignStressRule::maximum :
+                                                 rig::DesignStressRule::automatic;
     rig::PeriodPeakSettings &p = criteria.statistics;
     p.test_duration   = prm.get_double("Test duration");
     p.confidence      = prm.get_double("Design confidence");

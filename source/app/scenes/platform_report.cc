@@ -265,8 +265,10 @@ namespace seiche::app::platform_scene
       j["dynamic_part_ratio_extreme"] =
         solid ? json((f.extreme - f.static_stress) / (solid->extreme - solid->static_stress)) : json(nullptr);
       const auto &d = f.design;
-      j["design_stress_rule"] =
-        s.criteria.design_stress == rig::DesignStressRule::gumbel ? "gumbel" : "maximum";
+      j["design_stress_rule"] = a.rule == rig::DesignStressRule::gumbel ? "gumbel" : "maximum";
+      j["design_stress_rule_requested"] =
+        s.criteria.design_stress == rig::DesignStressRule::gumbel  ? "gumbel" :
+        s.criteria.design_stress == rig::DesignStressRule::maximum ? "maximum" : "auto";
       j["design_stress_Pa"]          = d ? json(d->value) : json(nullptr);
       j["design_stress_interval_Pa"] = d ? json({d->lower, d->upper}) : json(nullptr);
       j["design_stress_test_periods"] = d ? json(d->n_blocks) : json(nullptr);
@@ -311,7 +313,7 @@ namespace seiche::app::platform_scene
           " periods; maximum likelihood, Coles 2001 §3.3): " + mpa(d->value) + " MPa, " +
           format_number(100 * d->confidence) + " % interval " + mpa(d->lower) + "–" + mpa(d->upper) +
           " MPa (delta method; it undercovers for few periods: about 89 % for 20). The verdict "
-          "judges " + (s.criteria.design_stress == rig::DesignStressRule::gumbel ?
+          "judges " + (a.rule == rig::DesignStressRule::gumbel ?
                          std::string("this design stress, the interval's upper half (") +
                            format_number(100 * a.statistical_band) + " %) added to the band" :
                          std::string("the largest peak (Assessment/Design stress = maximum)")) + ".");
@@ -401,7 +403,8 @@ namespace seiche::app::platform_scene
     for (const rig::BandRun &b : band.runs)
       runs.push_back({{"run", b.what}, {"particle_spacing_m", b.spacing},
                       {"multibody_time_step_s", b.time_step}, {"peak_von_mises_Pa", b.peak_von_mises},
-                      {"peak_mean_F1_F3_N", b.peak_mean_f13}, {"wall_time_s", b.wall_time}});
+                      {"peak_mean_F1_F3_N", b.peak_mean_f13}, {"wall_time_s", b.wall_time},
+                      {"judged_stress_Pa", b.judged_stress}});
     j["band_runs"]               = runs;
     j["fluid_wall_time_s"]       = fluid.wall_time;
     j["solid_wall_time_s"]       = solid ? json(solid->wall_time) : json(nullptr);
@@ -475,8 +478,10 @@ namespace seiche::app::platform_scene
           rows.push_back({b.what, format_number(b.spacing * 1e3) + " mm",
                           format_number(b.time_step * 1e3) + " ms",
                           format_number(b.peak_von_mises / 1e6) + " MPa",
+                          format_number(b.judged_stress / 1e6) + " MPa",
                           format_number(b.peak_mean_f13) + " N", format_number(b.wall_time) + " s"});
-        report.table({"run", "Δx", "Δt_mbd", "peak von Mises", "peak mean(F1, F3)", "wall time"}, rows);
+        report.table({"run", "Δx", "Δt_mbd", "peak von Mises", "judged stress", "peak mean(F1, F3)",
+                      "wall time"}, rows);
       }
     if (!period_report.str().empty())
       report.paragraph(period_report.str());
