@@ -9,7 +9,9 @@
 // is the figure that does not depend on the load.
 //   sph_throughput [output.csv] [steps] [max threads] [all|dambreak|tank|scaling]
 //                  [cells per support: 1 (3^dim blocks of 2h cells, default) or 2 (5^dim of h)]
+//                  [adaptive (the solver picks 1 … threads per step, the default) | fixed]
 #include <seiche/base/physical_constants.h>
+#include <seiche/sph/openmp_environment.h>
 #include <seiche/sph/tank_particles.h>
 #include <seiche/sph/weakly_compressible_sph.h>
 
@@ -43,6 +45,7 @@ namespace
 
   /// The dam break of the benchmark with a/Δx particles across the column.
   unsigned int cells_per_support = 1;
+  bool         adaptive_threads  = true;
 
   std::unique_ptr<WeaklyCompressibleSPH<2>> make_dam_break(const double per_side)
   {
@@ -75,18 +78,21 @@ namespace
                std::ofstream &csv)
   {
     omp_set_num_threads(threads);
+    sph.set_adaptive_threads(adaptive_threads);
     for (int k = 0; k < 10; ++k)
       sph.step();
     double load[1] = {0.};
     if (getloadavg(load, 1) < 1)
       load[0] = -1.;
     std::uint64_t      interactions = 0;
+    double             team_sum     = 0;
     const auto         start        = std::chrono::steady_clock::now();
     const std::clock_t cpu_start    = std::clock();
     for (int k = 0; k < steps; ++k)
       {
         sph.step();
         interactions += 2 * sph.n_interactions(); // two force evaluations per step
+        team_sum += sph.last_thread_count();
       }
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -95,28 +101,36 @@ namespace
     csv << scene << ',' << resolution << ',' << dim << ',' << sph.n_particles() << ','
         << sph.n_fluid_particles() << ',' << threads << ',' << steps << ',' << seconds << ','
         << cpu_seconds << ',' << particle_steps / seconds << ',' << interactions / seconds << ','
-        << particle_steps / cpu_seconds << ',' << load[0] << std::endl;
+        << particle_steps / cpu_seconds << ',' << load[0] << ',' << adaptive_threads << ','
+        << team_sum / steps << std::endl;
     std::cout << scene << " " << resolution << ": " << sph.n_particles() << " particles ("
               << sph.n_fluid_particles() << " fluid), " << threads
               << " thread(s): " << particle_steps / seconds / 1e6 << " M particle-steps/s, "
               << interactions / seconds / 1e6 << " M interactions/s; "
               << particle_steps / cpu_seconds / 1e6 << " M per CPU second (CPU " << cpu_seconds
-              << " s of " << seconds << " s wall, load " << load[0] << ")" << std::endl;
+              << " s of " << seconds << " s wall, load " << load[0] << "; "
+              << (adaptive_threads ? "adaptive" : "fixed") << ", mean thread count "
+              << team_sum / steps << ")" << std::endl;
   }
 } // namespace
 
 int main(int argc, char **argv)
 {
+  // The OpenMP settings of the `seiche` executable, so that the rates are those users get.
+  ensure_openmp_environment(argv);
   const std::string out         = argc > 1 ? argv[1] : "sph_throughput.csv";
   const int         steps       = argc > 2 ? std::stoi(argv[2]) : 200;
   const int         max_threads = argc > 3 ? std::stoi(argv[3]) : 2;
   const std::string which       = argc > 4 ? argv[4] : "all";
   cells_per_support             = argc > 5 ? unsigned(std::stoi(argv[5])) : 1u;
+  const std::string threading   = argc > 6 ? argv[6] : "adaptive";
+  adaptive_threads              = threading == "adaptive";
   if (steps < 1 || max_threads < 1 || (cells_per_support != 1 && cells_per_support != 2) ||
-      (which != "all" && which != "dambreak" && which != "tank" && which != "scaling"))
+      (which != "all" && which != "dambreak" && which != "tank" && which != "scaling") ||
+      (threading != "adaptive" && threading != "fixed"))
     {
       std::cerr << "usage: sph_throughput [output.csv] [steps >= 1] [max threads >= 1] "
-                   "[all|dambreak|tank|scaling] [cells per support 1|2]\n";
+                   "[all|dambreak|tank|scaling] [cells per support 1|2] [adaptive|fixed]\n";
       return 1;
     }
   // resolution: a/Δx for the dam break, Δx (m) for the tank.
@@ -127,7 +141,8 @@ int main(int argc, char **argv)
       return 1;
     }
   csv << "scene,resolution,dim,n_particles,n_fluid_particles,threads,steps,seconds,cpu_seconds,"
-         "particle_steps_per_s,interactions_per_s,particle_steps_per_cpu_s,load_average\n";
+         "particle_steps_per_s,interactions_per_s,particle_steps_per_cpu_s,load_average,"
+         "adaptive_threads,mean_thread_count\n";
   if (which == "all" || which == "dambreak")
     for (const double per_side : {100., 141.})
       for (int threads = 1; threads <= max_threads; ++threads)

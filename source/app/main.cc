@@ -3,6 +3,7 @@
 #include <seiche/app/scene.h>
 #include <seiche/io/atomic_file.h>
 #include <seiche/io/output_directory.h>
+#include <seiche/sph/openmp_environment.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
@@ -72,6 +73,9 @@ namespace
 
 int main(int argc, char **argv)
 {
+  // OpenMP defaults that share a busy machine (a short spin at barriers, one thread per
+  // available core), by a fresh start of this program where the user has not set them.
+  seiche::sph::ensure_openmp_environment(argv);
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   try
     {

@@ -5,12 +5,14 @@
 seiche_add_module(sph
   SOURCES
     cell_linked_list.cc
+    openmp_environment.cc
     dynamic_boundary_wall.cc
     fluid_parameters.cc
     prescribed_sway.cc
     probes.cc
     tank_fluid.cc
     tank_particles.cc
+    thread_count_tuner.cc
     weakly_compressible_sph.cc
   DEPENDS Eigen3::Eigen OpenMP::OpenMP_CXX
   NATIVE)

@@ -1,5 +1,7 @@
 #include <seiche/sph/cell_linked_list.h>
 
+#include <omp.h>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -49,46 +51,95 @@ namespace seiche::sph
   }
 
   template <int dim>
+  void CellLinkedList<dim>::prepare(const std::size_t n, const unsigned int max_threads)
+  {
+    unsorted_cell.resize(n);
+    permutation.resize(n);
+    particle_cell.resize(n);
+    const std::size_t size = std::size_t(std::max(max_threads, 1u)) * n_total_cells();
+    if (counts.size() != size)
+      {
+        counts.assign(size, 0);
+        offsets.assign(size, 0);
+      }
+    range_total.resize(std::max(max_threads, 1u));
+  }
+
+  template <int dim>
+  void CellLinkedList<dim>::reset_counts()
+  {
+    std::fill(counts.begin(), counts.end(), 0);
+  }
+
+  template <int dim>
+  void CellLinkedList<dim>::prefix_sums(const unsigned int thread, const unsigned int n_threads)
+  {
+    // Each thread sums a range of cells over all threads' counts, then, once the ranges'
+    // totals are known, turns its range into slots (cell-major, thread-minor: a cell's
+    // particles stay in index order) and clears its counts for the next sort.
+    const std::size_t n_c = n_total_cells();
+    const std::size_t c0 = n_c * thread / n_threads, c1 = n_c * (thread + 1) / n_threads;
+    std::size_t       total = 0;
+    for (unsigned int p = 0; p < n_threads; ++p)
+      {
+        const std::uint32_t *row = counts.data() + p * n_c;
+        for (std::size_t c = c0; c < c1; ++c)
+          total += row[c];
+      }
+    range_total[thread] = total;
+#pragma omp barrier
+    std::size_t base = 0;
+    for (unsigned int p = 0; p < thread; ++p)
+      base += range_total[p];
+    for (std::size_t c = c0; c < c1; ++c)
+      {
+        cell_start[c] = std::uint32_t(base);
+        for (unsigned int p = 0; p < n_threads; ++p)
+          {
+            std::uint32_t &count = counts[p * n_c + c];
+            offsets[p * n_c + c] = std::uint32_t(base);
+            base += count;
+            count = 0;
+          }
+      }
+    if (thread + 1 == n_threads)
+      cell_start[n_c] = std::uint32_t(base);
+#pragma omp barrier
+  }
+
+  template <int dim>
   std::size_t CellLinkedList<dim>::build(const std::array<const double *, dim> &coords,
                                          const std::size_t n)
   {
-    const std::size_t n_cells_total = cell_start.size() - 1;
-    unsorted_cell.resize(n);
+    const unsigned int max_threads = n >= 4000 ? unsigned(omp_get_max_threads()) : 1u;
+    prepare(n, max_threads);
     std::size_t outside = 0;
-#pragma omp parallel for schedule(static) reduction(+ : outside) if (n >= 4000)
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        std::uint32_t cell = 0, stride = 1;
-        bool          in   = true;
-        for (int d = 0; d < dim; ++d)
-          {
-            const double c = std::floor((coords[d][i] - lower[d]) * inverse_cell_size);
-            in             = in && c >= 0 && c < double(n_cells[d]);
-            cell += (in ? std::uint32_t(c) : 0) * stride;
-            stride *= n_cells[d];
-          }
-        outside += !in;
-        unsorted_cell[i] = in ? cell : std::uint32_t(n_cells_total);
-      }
+#pragma omp parallel num_threads(max_threads)
+    {
+      const unsigned int thread    = unsigned(omp_get_thread_num());
+      const unsigned int n_threads = unsigned(omp_get_num_threads());
+      const auto [first, last]     = thread_range(n, 1, thread, n_threads);
+      std::size_t mine             = 0;
+      for (std::size_t i = first; i < last; ++i)
+        {
+          std::array<double, dim> x;
+          for (int d = 0; d < dim; ++d)
+            x[d] = coords[d][i];
+          mine += !bin(thread, i, x);
+        }
+#pragma omp atomic
+      outside += mine;
+#pragma omp barrier
+      if (outside == 0)
+        {
+          prefix_sums(thread, n_threads);
+          for (std::size_t i = first; i < last; ++i)
+            place(thread, i);
+        }
+    }
     if (outside > 0)
-      return outside;
-
-    // Counting sort: histogram, exclusive prefix sum, scatter (stable).
-    std::fill(cell_start.begin(), cell_start.end(), 0);
-    for (std::size_t i = 0; i < n; ++i)
-      ++cell_start[unsorted_cell[i] + 1];
-    for (std::size_t c = 0; c < n_cells_total; ++c)
-      cell_start[c + 1] += cell_start[c];
-    permutation.resize(n);
-    particle_cell.resize(n);
-    std::vector<std::uint32_t> next(cell_start.begin(), cell_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        const std::uint32_t slot = next[unsorted_cell[i]]++;
-        permutation[slot]        = std::uint32_t(i);
-        particle_cell[slot]      = unsorted_cell[i];
-      }
-    return 0;
+      reset_counts();
+    return outside;
   }
 
   template class CellLinkedList<2>;

@@ -1,6 +1,9 @@
 #include <seiche/sph/weakly_compressible_sph.h>
 
+#include <omp.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -50,22 +53,10 @@ namespace seiche::sph
       return reduce_lanes(a, [](const Real x, const Real y) { return std::max(x, y); });
     }
 
-    /// v[i] = v[order[i]] through scratch, by all threads of the enclosing parallel region
-    /// (or by the one thread outside any). One barrier, after the gather: the copy back needs
-    /// none, since with the same static schedule each thread reads back the part of scratch it
-    /// wrote itself, and the next permute's gather writes only that part again.
-    template <class T>
-    void permute(std::vector<T> &v, const std::vector<std::uint32_t> &order,
-                 std::vector<T> &scratch)
-    {
-      const std::size_t n = v.size();
-#pragma omp for schedule(static)
-      for (std::size_t i = 0; i < n; ++i)
-        scratch[i] = v[order[i]];
-#pragma omp for schedule(static) nowait
-      for (std::size_t i = 0; i < n; ++i)
-        v[i] = scratch[i];
-    }
+    /// Particles per chunk of the loops that each thread runs over its own contiguous range
+    /// (CellLinkedList::thread_range): the wrench is summed per chunk, then over the chunks
+    /// in order, so that it does not depend on the thread count.
+    constexpr std::size_t chunk_size = 256;
   } // namespace
 
   SimulationStopped::SimulationStopped(const double time, const std::string &reason)
@@ -173,7 +164,11 @@ namespace seiche::sph
     check_initial_state();
     sort_particles();
     compute_rates();
-    record_wrenches(t, 0.); // the wrench at t0, with no weight in the eq. 15 average
+    // The wrench at t0, with no weight in the eq. 15 average.
+    const std::vector<RigidBodyState> states = body_states(t);
+    for (std::size_t k = 0; k * chunk_size < rho.size(); ++k)
+      wrench_chunk(k, states);
+    record_wrenches(0.);
   }
 
   template <int dim>
@@ -186,50 +181,174 @@ namespace seiche::sph
     if (outside > 0)
       throw SimulationStopped(t, std::to_string(outside) +
                                    " particle(s) left the domain box (particles excluded)");
-    // Every array in the new order, in one parallel region with persistent scratch space
-    // (no allocation, so no page faults, per step).
     const auto       &order = cells.order();
     const std::size_t n     = order.size();
-    scratch_double.resize(n);
-    scratch_float.resize(n);
-    scratch_int.resize(n);
-#pragma omp parallel if (n >= parallel_threshold)
-    {
-      for (int d = 0; d < dim; ++d)
-        {
-          permute(pos[d], order, scratch_double);
-          permute(vel[d], order, scratch_double);
-        }
-      permute(rho, order, scratch_double);
-      permute(m, order, scratch_float);
-      permute(body_of, order, scratch_int);
-      permute(wall_slot, order, scratch_int);
-    }
+    size_arrays(1);
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+    for (std::size_t i = 0; i < n; ++i)
+      copy_particle(order[i], i);
+    swap_sorted_arrays();
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::copy_particle(const std::size_t from, const std::size_t to)
+  {
+    for (int d = 0; d < dim; ++d)
+      {
+        pos0[d][to] = pos[d][from];
+        vel0[d][to] = vel[d][from];
+      }
+    rho0[to]       = rho[from];
+    m0[to]         = m[from];
+    body_of0[to]   = body_of[from];
+    wall_slot0[to] = wall_slot[from];
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::swap_sorted_arrays()
+  {
+    for (int d = 0; d < dim; ++d)
+      {
+        pos[d].swap(pos0[d]);
+        vel[d].swap(vel0[d]);
+      }
+    rho.swap(rho0);
+    m.swap(m0);
+    body_of.swap(body_of0);
+    wall_slot.swap(wall_slot0);
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::size_arrays(const unsigned int team)
+  {
+    // The copies the pair loop gathers from have simd_width elements more than particles,
+    // so that it copies whole SIMD widths.
+    const std::size_t n = rho.size(), n_padded = n + simd_width;
+    for (int d = 0; d < dim; ++d)
+      {
+        pos0[d].resize(n);
+        vel0[d].resize(n);
+        fpos[d].resize(n_padded);
+        fvel[d].resize(n_padded);
+        acc[d].resize(n);
+      }
+    rho0.resize(n);
+    m0.resize(n);
+    body_of0.resize(n);
+    wall_slot0.resize(n);
+    frho.resize(n_padded);
+    finv_rho.resize(n_padded);
+    fpress.resize(n_padded);
+    fsound.resize(n_padded);
+    ffluid.resize(n_padded);
+    fmass.resize(n_padded);
+    drho.resize(n);
+    visc_rate.resize(n);
+    if (totals.size() < team)
+      {
+        totals.resize(team);
+        pair_buffers.resize(team);
+      }
+    wrench_partials.resize((n + chunk_size - 1) / chunk_size * bodies.size());
+  }
+
+  template <int dim>
+  inline void WeaklyCompressibleSPH<dim>::mirror(const std::size_t                          i,
+                                                 const std::array<std::vector<double>, dim> &x,
+                                                 const std::array<std::vector<double>, dim> &v,
+                                                 const std::vector<double>                  &r,
+                                                 const std::vector<float>                   &mass,
+                                                 const std::vector<std::int32_t>            &body)
+  {
+    // Tait (eq. 7), p = B (x^γ − 1) and c = c0 x^((γ−1)/2) with x = ρ/ρ0: for the usual γ = 7
+    // by multiplications (p from x⁷, c = c0 x³), else by pow.
+    for (int d = 0; d < dim; ++d)
+      {
+        fpos[d][i] = PairReal(x[d][i] - domain_lower[d]);
+        fvel[d][i] = PairReal(v[d][i]);
+      }
+    const double rho_i = r[i], x_rho = rho_i / prm.reference_density;
+    double       x_gamma, x_sound;
+    if (prm.gamma == 7.)
+      {
+        x_sound = x_rho * x_rho * x_rho;
+        x_gamma = x_sound * x_sound * x_rho;
+      }
+    else
+      {
+        x_gamma = std::pow(x_rho, prm.gamma);
+        x_sound = std::pow(x_rho, 0.5 * (prm.gamma - 1.));
+      }
+    frho[i]     = PairReal(rho_i);
+    finv_rho[i] = PairReal(1. / rho_i);
+    fpress[i]   = PairReal(eos.b * (x_gamma - 1.));
+    fsound[i]   = PairReal(prm.speed_of_sound * x_sound);
+    ffluid[i]   = body[i] < 0 ? PairReal(1) : PairReal(0);
+    fmass[i]    = PairReal(mass[i]);
+  }
+
+  template <int dim>
+  inline void WeaklyCompressibleSPH<dim>::place_wall_particle(
+    const std::size_t i, const std::vector<RigidBodyState> &states)
+  {
+    const RigidBodyState &s = states[body_of[i]];
+    const Point           x = DynamicBoundaryWall<dim>::world_point(
+      s, bodies[body_of[i]].reference_positions()[wall_slot[i]]);
+    const Point v = DynamicBoundaryWall<dim>::world_velocity(s, x);
+    for (int d = 0; d < dim; ++d)
+      {
+        pos[d][i] = x[d];
+        vel[d][i] = v[d];
+      }
   }
 
   template <int dim>
   void WeaklyCompressibleSPH<dim>::place_walls(const double time)
   {
-    std::vector<RigidBodyState> states;
-    for (const auto &b : bodies)
-      states.push_back(b.state_at(time));
-    // The fluid's frame for the hydrostatic part of the density diffusion: the tank.
-    tank_acceleration = bodies.empty() ? Eigen::Vector3d::Zero() : bodies[0].acceleration_at(time);
-    const std::size_t n = rho.size();
+    const std::vector<RigidBodyState> states = body_states(time);
+    tank_acceleration                        = tank_acceleration_at(time);
+    const std::size_t n                      = rho.size();
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
       if (body_of[i] >= 0)
-        {
-          const RigidBodyState &s = states[body_of[i]];
-          const Point           x = DynamicBoundaryWall<dim>::world_point(
-            s, bodies[body_of[i]].reference_positions()[wall_slot[i]]);
-          const Point v = DynamicBoundaryWall<dim>::world_velocity(s, x);
-          for (int d = 0; d < dim; ++d)
-            {
-              pos[d][i] = x[d];
-              vel[d][i] = v[d];
-            }
-        }
+        place_wall_particle(i, states);
+  }
+
+  template <int dim>
+  Eigen::Vector3d WeaklyCompressibleSPH<dim>::tank_acceleration_at(const double time) const
+  {
+    // The fluid's frame for the hydrostatic part of the density diffusion: the tank.
+    return bodies.empty() ? Eigen::Vector3d::Zero() : bodies[0].acceleration_at(time);
+  }
+
+  template <int dim>
+  unsigned int WeaklyCompressibleSPH<dim>::team_size() const
+  {
+    return rho.size() >= parallel_threshold ? unsigned(std::max(omp_get_max_threads(), 1)) : 1u;
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::reset_totals(const unsigned int team)
+  {
+    for (unsigned int p = 0; p < team; ++p)
+      {
+        totals[p]            = ThreadTotals();
+        totals[p].speed2_max = max_speed * max_speed;
+      }
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::collect_rates(const unsigned int team)
+  {
+    interactions = 0;
+    a_max2 = c_max = visc_max = 0;
+    for (unsigned int p = 0; p < team; ++p)
+      {
+        interactions += totals[p].interactions;
+        a_max2   = std::max(a_max2, totals[p].a_max2);
+        c_max    = std::max(c_max, totals[p].c_max);
+        visc_max = std::max(visc_max, totals[p].visc_max);
+      }
   }
 
   template <int dim>
@@ -243,88 +362,48 @@ namespace seiche::sph
   template <int dim>
   void WeaklyCompressibleSPH<dim>::compute_rates()
   {
-    // The copies the pair loop gathers from have simd_width elements more than particles,
-    // so that it copies whole SIMD widths.
-    const std::size_t n = rho.size(), n_padded = n + simd_width;
-    for (int d = 0; d < dim; ++d)
-      {
-        fpos[d].resize(n_padded);
-        fvel[d].resize(n_padded);
-        acc[d].resize(n);
-      }
-    frho.resize(n_padded);
-    finv_rho.resize(n_padded);
-    fpress.resize(n_padded);
-    fsound.resize(n_padded);
-    ffluid.resize(n_padded);
-    fmass.resize(n_padded);
-    drho.resize(n);
-    visc_rate.resize(n);
-    // Tait (eq. 7), p = B (x^γ − 1) and c = c0 x^((γ−1)/2) with x = ρ/ρ0: for the usual γ = 7
-    // by multiplications (p from x⁷, c = c0 x³), so that the loop vectorises; else by pow.
-    const double rho_ref = prm.reference_density, b = eos.b, c0 = prm.speed_of_sound;
-    // One parallel region, its loops without barriers between them; every array is reached
-    // through a local pointer, so that the loops vectorise.
-    const auto mirror = [&](const auto tait) {
-#pragma omp parallel if (n >= parallel_threshold)
-      {
-        for (int d = 0; d < dim; ++d)
-          {
-            const double *x = pos[d].data(), *v = vel[d].data(), lower = domain_lower[d];
-            PairReal     *fx = fpos[d].data(), *fv = fvel[d].data();
-#pragma omp for simd schedule(static) nowait
-            for (std::size_t i = 0; i < n; ++i)
-              {
-                fx[i] = PairReal(x[i] - lower);
-                fv[i] = PairReal(v[i]);
-              }
-          }
-        const double       *r    = rho.data();
-        const float        *mass = m.data();
-        const std::int32_t *body = body_of.data();
-        PairReal *rho_f = frho.data(), *inv_rho_f = finv_rho.data(), *p_f = fpress.data(),
-                 *c_f = fsound.data(), *fluid_f = ffluid.data(), *mass_f = fmass.data();
-#pragma omp for simd schedule(static) nowait
-        for (std::size_t i = 0; i < n; ++i)
-          {
-            double x_gamma, x_sound;
-            tait(r[i] / rho_ref, x_gamma, x_sound);
-            rho_f[i]     = PairReal(r[i]);
-            inv_rho_f[i] = PairReal(1. / r[i]);
-            p_f[i]       = PairReal(b * (x_gamma - 1.));
-            c_f[i]       = PairReal(c0 * x_sound);
-            fluid_f[i]   = body[i] < 0 ? PairReal(1) : PairReal(0);
-            mass_f[i]    = PairReal(mass[i]);
-          }
-      }
-    };
-    if (prm.gamma == 7.)
-      mirror([](const double x_rho, double &x_gamma, double &x_sound) {
-        x_sound = x_rho * x_rho * x_rho;
-        x_gamma = x_sound * x_sound * x_rho;
-      });
-    else
-      mirror([gamma = prm.gamma](const double x_rho, double &x_gamma, double &x_sound) {
-        x_gamma = std::pow(x_rho, gamma);
-        x_sound = std::pow(x_rho, 0.5 * (gamma - 1.));
-      });
+    const std::size_t  n    = rho.size();
+    const unsigned int team = team_size();
+    size_arrays(team);
+    reset_totals(team);
+#pragma omp parallel num_threads(team)
+    {
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i)
+        mirror(i, pos, vel, rho, m, body_of);
+      pair_loop(tank_acceleration, false);
+    }
+    collect_rates(team);
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::pair_loop(const Eigen::Vector3d &tank_acc,
+                                             const bool             end_with_barrier)
+  {
     if (prm.kernel == KernelType::wendland)
-      compute_rates_with(WendlandKernel<dim>(h));
+      pair_loop_with(WendlandKernel<dim>(h), tank_acc);
     else
-      compute_rates_with(CubicSplineKernel<dim>(h));
+      pair_loop_with(CubicSplineKernel<dim>(h), tank_acc);
+    if (end_with_barrier)
+      {
+#pragma omp barrier
+      }
   }
 
   // The rates of particle i gathered over its neighbours j (no pair is shared between
   // threads, so no atomics). Fluid i: continuity (eq. 5) with δ-SPH diffusion from fluid j,
   // momentum (eq. 6) with Monaghan's artificial viscosity from all j. Wall i (DBC): continuity
   // and the momentum sum from fluid j only; m_i a_i is then the force of the fluid on that
-  // wall particle, exactly opposite to the wall's force on the fluid (eq. 12).
+  // wall particle, exactly opposite to the wall's force on the fluid (eq. 12). Run by every
+  // thread of the enclosing parallel region (cells shared out dynamically, no barrier at the
+  // end); each thread's interaction count and the maxima of the stable time step go to its
+  // ThreadTotals.
   template <int dim>
   template <class Kernel>
-  void WeaklyCompressibleSPH<dim>::compute_rates_with(const Kernel &kernel)
+  void WeaklyCompressibleSPH<dim>::pair_loop_with(const Kernel &kernel,
+                                                  const Eigen::Vector3d &tank_acc)
   {
     using Real                 = PairReal;
-    const std::size_t n        = rho.size();
     const Real       support2 = Real(4. * h * h);
     const Real       self_r2  = Real(1e-12 * h * h);
     const Real       eta2     = Real(0.01 * h * h);
@@ -347,7 +426,7 @@ namespace seiche::sph
       gravity[d] = Real(from_3d<dim>(prm.gravity)[d]);
     if (prm.density_diffusion == DensityDiffusion::fourtakas)
       {
-        const Point g = from_3d<dim>(Eigen::Vector3d(prm.gravity - tank_acceleration));
+        const Point g = from_3d<dim>(Eigen::Vector3d(prm.gravity - tank_acc));
         for (int d = 0; d < dim; ++d)
           hydro[d] =
             Real(-prm.reference_density * g[d] / (prm.speed_of_sound * prm.speed_of_sound));
@@ -360,12 +439,13 @@ namespace seiche::sph
     constexpr Real       far   = Real(1e6);
     // Rows of the neighbour block: (2k+1)^(dim−1), k ≤ 2 cells per support.
     constexpr std::size_t max_ranges = dim == 2 ? 5 : 25;
-    std::uint64_t         count = 0;
-#pragma omp parallel if (n >= parallel_threshold) reduction(+ : count)
+    std::uint64_t         count  = 0;
+    double                a_max2 = 0, c_max = 0, visc_max = 0;
+    const unsigned int    thread = unsigned(omp_get_thread_num());
     {
-      std::array<std::vector<Real>, 12> buffer;
+      auto &buffer = pair_buffers[thread];
       Real *B[12];
-#pragma omp for schedule(dynamic, 16)
+#pragma omp for schedule(dynamic, 16) nowait
       for (std::size_t cell = 0; cell < cells.n_total_cells(); ++cell)
         {
           const std::uint32_t first = cells.cell_begin(cell), last = cells.cell_end(cell);
@@ -426,6 +506,7 @@ namespace seiche::sph
                   for (int d = 0; d < dim; ++d)
                     acc[d][i] = Real(0);
                   drho[i] = visc_rate[i] = Real(0);
+                  c_max                  = std::max(c_max, double(fsound[i]));
                 }
               continue;
             }
@@ -497,46 +578,45 @@ namespace seiche::sph
                 acc[2][i] = sum_lanes(a2) + fi * gravity[2];
               drho[i]      = sum_lanes(ad);
               visc_rate[i] = max_lanes(av);
+              // The maxima of the stable time step (fluid accelerations only).
+              if (fi > Real(0))
+                {
+                  double a2 = 0;
+                  for (int d = 0; d < dim; ++d)
+                    a2 += double(acc[d][i]) * acc[d][i];
+                  a_max2 = std::max(a_max2, a2);
+                }
+              c_max    = std::max(c_max, double(fsound[i]));
+              visc_max = std::max(visc_max, double(visc_rate[i]));
             }
           count += std::uint64_t(sum_lanes(an) + Real(0.5));
         }
     }
-    interactions = count;
+    ThreadTotals &mine = totals[thread];
+    mine.interactions  = count;
+    mine.a_max2        = a_max2;
+    mine.c_max         = c_max;
+    mine.visc_max      = visc_max;
   }
 
   template <int dim>
   double WeaklyCompressibleSPH<dim>::stable_time_step() const
   {
-    double a_max2 = 0, c_max = 0, visc_max = 0;
-    const std::size_t n = rho.size();
-#pragma omp parallel for reduction(max : a_max2, c_max, visc_max) if (n >= parallel_threshold)
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        if (body_of[i] < 0)
-          {
-            double a2 = 0;
-            for (int d = 0; d < dim; ++d)
-              a2 += double(acc[d][i]) * acc[d][i];
-            a_max2 = std::max(a_max2, a2);
-          }
-        c_max    = std::max(c_max, double(fsound[i]));
-        visc_max = std::max(visc_max, double(visc_rate[i]));
-      }
     const double dt_force = a_max2 > 0 ? std::sqrt(h / std::sqrt(a_max2)) : 1e30;
     const double dt_cv    = h / (c_max + h * visc_max);
     return prm.cfl * std::min(dt_force, dt_cv);
   }
 
   template <int dim>
-  void WeaklyCompressibleSPH<dim>::record_wrenches(const double time, const double dt)
+  void WeaklyCompressibleSPH<dim>::wrench_chunk(const std::size_t                  k,
+                                                const std::vector<RigidBodyState> &states)
   {
-    const double breadth = dim == 2 ? prm.breadth : 1.;
-    std::vector<Wrench>          w(bodies.size());
-    std::vector<Eigen::Vector3d> origin;
-    for (const auto &b : bodies)
-      origin.push_back(b.state_at(time).position);
-    const std::size_t n = rho.size();
-    for (std::size_t i = 0; i < n; ++i)
+    const double      breadth = dim == 2 ? prm.breadth : 1.;
+    Wrench           *w       = wrench_partials.data() + k * bodies.size();
+    const std::size_t last    = std::min(rho.size(), (k + 1) * chunk_size);
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      w[b] = Wrench();
+    for (std::size_t i = k * chunk_size; i < last; ++i)
       if (body_of[i] >= 0)
         {
           Point f, x;
@@ -547,12 +627,35 @@ namespace seiche::sph
             }
           const Eigen::Vector3d f3 = to_3d<dim>(f);
           w[body_of[i]].force += f3;
-          w[body_of[i]].moment += (to_3d<dim>(x) - origin[body_of[i]]).cross(f3);
+          w[body_of[i]].moment += (to_3d<dim>(x) - states[body_of[i]].position).cross(f3);
+        }
+  }
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::record_wrenches(const double dt)
+  {
+    const std::size_t   n_chunks = (rho.size() + chunk_size - 1) / chunk_size;
+    std::vector<Wrench> w(bodies.size());
+    for (std::size_t k = 0; k < n_chunks; ++k)
+      for (std::size_t b = 0; b < bodies.size(); ++b)
+        {
+          w[b].force += wrench_partials[k * bodies.size() + b].force;
+          w[b].moment += wrench_partials[k * bodies.size() + b].moment;
         }
     for (std::size_t b = 0; b < bodies.size(); ++b)
       bodies[b].record_wrench(w[b], dt);
   }
 
+  // One step in one parallel region with four barriers and the pair loop's two, when no
+  // guard fires (else the step ends with the serial exclusion, the sort and the evaluation):
+  //   predictor, walls at t + dt/2, mirrors                         (static)      | barrier
+  //   rates at t + dt/2                                              (dynamic)     | barrier
+  //   per chunk: wrench, corrector, walls at t + dt, guards, binning (own range)   | barrier
+  //   prefix sums of the cell counts                                               | 2 barriers
+  //   sorted copies and their mirrors                                (own range)   | barrier
+  //   rates at t + dt                                                (dynamic)     | barrier
+  // Every result is that of the serial code: the sort is stable, each particle's sums run in
+  // the same order on any thread, the maxima are exact, and the wrench is summed per chunk.
   template <int dim>
   double WeaklyCompressibleSPH<dim>::step(const double max_dt)
   {
@@ -562,67 +665,150 @@ namespace seiche::sph
     if (!(dt_stable >= dt_floor))
       throw SimulationStopped(t, "time step collapsed to " + std::to_string(dt_stable) +
                                    " s (below " + std::to_string(dt_floor) + " s)");
-    const double dt = std::min(dt_stable, max_dt);
-    const double rho_wall_min = prm.reference_density;
-    const std::size_t n = rho.size();
-    pos0 = pos;
-    vel0 = vel;
-    rho0 = rho;
+    const double      dt           = std::min(dt_stable, max_dt);
+    const double      rho_wall_min = prm.reference_density;
+    const std::size_t n            = rho.size();
+    const double      t_half = t + 0.5 * dt, t_end = t + dt;
+    const std::vector<RigidBodyState> half = body_states(t_half), end = body_states(t_end);
+    const Eigen::Vector3d acc_half = tank_acceleration_at(t_half), acc_end = tank_acceleration_at(t_end);
+    const unsigned int    max_team = team_size();
+    const unsigned int team = adaptive_threads && max_team > 1 ? tuner.next(max_team) : max_team;
+    const auto         start = std::chrono::steady_clock::now();
+    size_arrays(team);
+    reset_totals(team);
+    cells.prepare(n, team);
+    bool sorted = false;
 
-    // Predictor: half a step with the rates at t.
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        const double r = rho0[i] + 0.5 * dt * drho[i];
-        if (body_of[i] < 0)
-          {
-            rho[i] = r;
-            for (int d = 0; d < dim; ++d)
-              {
-                pos[d][i] = pos0[d][i] + 0.5 * dt * vel0[d][i];
-                vel[d][i] = vel0[d][i] + 0.5 * dt * acc[d][i];
-              }
-          }
-        else
-          rho[i] = std::max(r, rho_wall_min);
-      }
-    place_walls(t + 0.5 * dt);
-    compute_rates();
-    record_wrenches(t + 0.5 * dt, dt);
+#pragma omp parallel num_threads(team)
+    {
+      const unsigned int thread    = unsigned(omp_get_thread_num());
+      const unsigned int n_threads = unsigned(omp_get_num_threads());
 
-    // Corrector with the rates at t + dt/2 (Monaghan 2005; density as in DualSPHysics), and
-    // the largest fluid speed of the step for the run's Mach number.
-    double speed2_max = max_speed * max_speed;
-#pragma omp parallel for schedule(static) reduction(max : speed2_max) if (n >= parallel_threshold)
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        const double eps = -drho[i] / rho[i] * dt;
-        const double r   = rho0[i] * (2. - eps) / (2. + eps);
-        if (body_of[i] < 0)
-          {
-            rho[i] = r;
-            double v2 = 0;
-            for (int d = 0; d < dim; ++d)
-              {
-                vel[d][i] = vel0[d][i] + dt * acc[d][i];
-                pos[d][i] = pos0[d][i] + 0.5 * dt * (vel[d][i] + vel0[d][i]);
-                v2 += vel[d][i] * vel[d][i];
-              }
-            speed2_max = std::max(speed2_max, v2);
-          }
-        else
-          rho[i] = std::max(r, rho_wall_min);
-      }
-    max_speed = std::sqrt(speed2_max);
-    t += dt;
-    dt_last = dt;
+      // Predictor: half a step with the rates at t; the state at t kept for the corrector.
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i)
+        {
+          for (int d = 0; d < dim; ++d)
+            {
+              pos0[d][i] = pos[d][i];
+              vel0[d][i] = vel[d][i];
+            }
+          rho0[i]        = rho[i];
+          const double r = rho0[i] + 0.5 * dt * drho[i];
+          if (body_of[i] < 0)
+            {
+              rho[i] = r;
+              for (int d = 0; d < dim; ++d)
+                {
+                  pos[d][i] = pos0[d][i] + 0.5 * dt * vel0[d][i];
+                  vel[d][i] = vel0[d][i] + 0.5 * dt * acc[d][i];
+                }
+            }
+          else
+            {
+              rho[i] = std::max(r, rho_wall_min);
+              place_wall_particle(i, half);
+            }
+          mirror(i, pos, vel, rho, m, body_of);
+        }
+      pair_loop(acc_half, true);
+
+      // Corrector with the rates at t + dt/2 (Monaghan 2005; density as in DualSPHysics), and
+      // the largest fluid speed of the step for the run's Mach number; then the guards and
+      // the cells of the new positions, over this thread's own range of chunks.
+      const auto [first, last] = CellLinkedList<dim>::thread_range(n, chunk_size, thread, n_threads);
+      double      speed2_max = totals[thread].speed2_max;
+      std::size_t flagged = 0, not_finite = 0, outside = 0;
+      for (std::size_t k = first / chunk_size; k * chunk_size < last; ++k)
+        {
+          wrench_chunk(k, half);
+          const std::size_t chunk_end = std::min(last, (k + 1) * chunk_size);
+          for (std::size_t i = k * chunk_size; i < chunk_end; ++i)
+            {
+              const double eps = -drho[i] / rho[i] * dt;
+              const double r   = rho0[i] * (2. - eps) / (2. + eps);
+              if (body_of[i] < 0)
+                {
+                  rho[i]    = r;
+                  double v2 = 0;
+                  for (int d = 0; d < dim; ++d)
+                    {
+                      vel[d][i] = vel0[d][i] + dt * acc[d][i];
+                      pos[d][i] = pos0[d][i] + 0.5 * dt * (vel[d][i] + vel0[d][i]);
+                      v2 += vel[d][i] * vel[d][i];
+                    }
+                  speed2_max = std::max(speed2_max, v2);
+                }
+              else
+                {
+                  rho[i] = std::max(r, rho_wall_min);
+                  place_wall_particle(i, end);
+                }
+              flagged += guard_violation(i, end) != guard_kept;
+              bool finite = std::isfinite(rho[i]);
+              std::array<double, dim> x;
+              for (int d = 0; d < dim; ++d)
+                {
+                  finite = finite && std::isfinite(pos[d][i]) && std::isfinite(vel[d][i]);
+                  x[d]   = pos[d][i];
+                }
+              not_finite += !finite;
+              outside += !cells.bin(thread, i, x);
+            }
+        }
+      totals[thread].speed2_max = speed2_max;
+      totals[thread].flagged    = flagged;
+      totals[thread].not_finite = not_finite;
+      totals[thread].outside    = outside;
+#pragma omp barrier
+      // The same decision on every thread: sort here only if no guard fired.
+      bool clean = true;
+      for (unsigned int p = 0; p < n_threads; ++p)
+        clean = clean && totals[p].flagged == 0 && totals[p].not_finite == 0 &&
+                totals[p].outside == 0;
+      if (clean)
+        {
+          cells.prefix_sums(thread, n_threads);
+          for (std::size_t i = first; i < last; ++i)
+            {
+              const std::uint32_t slot = cells.place(thread, i);
+              copy_particle(i, slot);
+              mirror(slot, pos0, vel0, rho0, m0, body_of0);
+            }
+          // The sorted state is in pos0 …, swapped in once the region ends.
+#pragma omp barrier
+          pair_loop(acc_end, false);
+          if (thread == 0)
+            sorted = true;
+        }
+    }
+
+    record_wrenches(dt);
+    double speed2_max = 0;
+    for (unsigned int p = 0; p < team; ++p)
+      speed2_max = std::max(speed2_max, totals[p].speed2_max);
+    max_speed         = std::sqrt(speed2_max);
+    t                 = t_end;
+    dt_last           = dt;
+    tank_acceleration = acc_end;
     ++steps;
-    place_walls(t);
-    exclude_particles();
-    check_finite();
-    sort_particles();
-    compute_rates();
+    if (sorted)
+      {
+        swap_sorted_arrays();
+        collect_rates(team);
+      }
+    else
+      {
+        cells.reset_counts();
+        exclude_particles();
+        check_finite();
+        sort_particles();
+        compute_rates();
+      }
     check_excluded_fraction();
+    if (adaptive_threads && max_team > 1)
+      tuner.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    last_team = team;
     return dt;
   }
 

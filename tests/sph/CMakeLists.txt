@@ -17,3 +17,7 @@ seiche_add_test(NAME sph_resonant_sway_stress SOURCES resonant_sway_stress_test.
   LIBRARIES seiche_sph LABELS stress TIMEOUT 7200)
 seiche_add_test(NAME sph_particle_exclusion SOURCES particle_exclusion_test.cc
   LIBRARIES seiche_sph TIMEOUT 60)
+seiche_add_test(NAME sph_thread_count_tuner SOURCES thread_count_tuner_test.cc
+  LIBRARIES seiche_sph TIMEOUT 60)
+seiche_add_test(NAME sph_thread_independence SOURCES thread_independence_test.cc
+  LIBRARIES seiche_sph TIMEOUT 300)

@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
+#include <algorithm>
+#include <numeric>
+
 #include <random>
 #include <set>
 
@@ -72,4 +77,45 @@ TEST(CellLinkedList, ReportsParticlesOutsideTheDomain)
   cells.reinit({0., 0.}, {1., 1.}, 0.1, 1);
   const std::vector<double> x = {0.5, 1.5}, z = {0.5, 0.5};
   EXPECT_EQ(cells.build({x.data(), z.data()}, 2), 1u);
+}
+
+// The parallel sort gives the order of a serial stable counting sort on any thread count.
+TEST(CellLinkedList, ParallelSortIsStable)
+{
+  const std::size_t n = 9000; // above the parallel threshold
+  std::mt19937      rng(11);
+  std::uniform_real_distribution<double> u(0., 1.);
+  std::vector<double> x(n), z(n);
+  for (std::size_t i = 0; i < n; ++i)
+    {
+      x[i] = u(rng);
+      z[i] = u(rng);
+    }
+  CellLinkedList<2> cells;
+  cells.reinit({0., 0.}, {1., 1.}, 0.05, 1);
+  std::vector<std::uint32_t> expected(n);
+  std::iota(expected.begin(), expected.end(), 0u);
+  const auto cell = [&](const std::uint32_t i) {
+    const double p[2] = {x[i], z[i]};
+    return cells.cell_containing(p);
+  };
+  std::stable_sort(expected.begin(), expected.end(),
+                   [&](const std::uint32_t a, const std::uint32_t b) { return cell(a) < cell(b); });
+  const int saved = omp_get_max_threads();
+  for (const int threads : {1, 2, 3, 4})
+    {
+      omp_set_num_threads(threads);
+      ASSERT_EQ(cells.build({x.data(), z.data()}, n), 0u);
+      EXPECT_EQ(cells.order(), expected) << threads << " threads";
+      for (std::size_t i = 0; i < n; ++i)
+        ASSERT_EQ(cells.cell_of(i), cell(expected[i]));
+      std::size_t total = 0;
+      for (std::uint32_t c = 0; c < cells.n_total_cells(); ++c)
+        {
+          EXPECT_EQ(cells.cell_begin(c), total);
+          total = cells.cell_end(c);
+        }
+      EXPECT_EQ(total, n);
+    }
+  omp_set_num_threads(saved);
 }

@@ -2,10 +2,18 @@
 // domain box, rebuilt every step by a counting sort that also gives the permutation putting
 // the particles in cell order (x fastest), so that the cells of one row of a (2k+1)^dim block
 // are one contiguous index range. No neighbour lists are stored.
+//
+// The sort runs in parallel (bin, prefix_sums, place, each called by every thread of a parallel
+// region) and gives the same order as a serial stable counting sort on any number of threads:
+// thread t bins and places the t-th of T contiguous particle ranges, in increasing order, and
+// the cells' slots go to the threads' particles in thread order.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace seiche::sph
@@ -21,6 +29,56 @@ namespace seiche::sph
     /// Sort the particles whose coordinates are coords[d][i] into cells. Returns the number of
     /// particles outside the domain box (none of them is sorted then).
     std::size_t build(const std::array<const double *, dim> &coords, std::size_t n);
+
+    /// Sizes the sort's arrays for n particles and up to max_threads threads. Not in parallel.
+    void prepare(std::size_t n, unsigned int max_threads);
+
+    /// Records the cell of particle i at x, binned by `thread`; false (and nothing binned) if
+    /// x is outside the grid. Thread t must bin the t-th range, in increasing order.
+    bool bin(unsigned int thread, std::size_t i, const std::array<double, dim> &x)
+    {
+      std::uint32_t cell = 0, stride = 1;
+      bool          in   = true;
+      for (int d = 0; d < dim; ++d)
+        {
+          const double c = std::floor((x[d] - lower[d]) * inverse_cell_size);
+          in             = in && c >= 0 && c < double(n_cells[d]);
+          cell += (in ? std::uint32_t(c) : 0) * stride;
+          stride *= n_cells[d];
+        }
+      unsorted_cell[i] = cell;
+      if (in)
+        ++counts[std::size_t(thread) * n_total_cells() + cell];
+      return in;
+    }
+
+    /// The cells' index ranges and each thread's first slot per cell, once every particle is
+    /// binned. Called by all n_threads threads of the region (two barriers inside).
+    void prefix_sums(unsigned int thread, unsigned int n_threads);
+
+    /// The sorted index of particle i (binned by `thread`; each particle placed once).
+    std::uint32_t place(const unsigned int thread, const std::size_t i)
+    {
+      const std::uint32_t cell = unsorted_cell[i];
+      const std::uint32_t slot = offsets[std::size_t(thread) * n_total_cells() + cell]++;
+      permutation[slot]        = std::uint32_t(i);
+      particle_cell[slot]      = cell;
+      return slot;
+    }
+
+    /// Clears the counts of a sort abandoned after bin() (before prefix_sums). Not in parallel.
+    void reset_counts();
+
+    /// The particle range [first, last) thread t of n_threads bins and places, in whole
+    /// chunks of `chunk` particles.
+    static std::pair<std::size_t, std::size_t>
+    thread_range(std::size_t n, std::size_t chunk, unsigned int thread, unsigned int n_threads)
+    {
+      const std::size_t n_chunks = (n + chunk - 1) / chunk;
+      const std::size_t first    = n_chunks * thread / n_threads * chunk;
+      const std::size_t last     = n_chunks * (thread + 1) / n_threads * chunk;
+      return {std::min(first, n), std::min(last, n)};
+    }
 
     /// order()[new_index] = old index of the particle, valid after build().
     const std::vector<std::uint32_t> &order() const { return permutation; }
@@ -83,5 +141,8 @@ namespace seiche::sph
     std::vector<std::uint32_t>     cell_start;    // size n_cells + 1
     std::vector<std::uint32_t>     particle_cell; // sorted order
     std::vector<std::uint32_t>     unsorted_cell, permutation;
+    // Per thread and cell: particles binned (zero between sorts), then next free slot.
+    std::vector<std::uint32_t> counts, offsets;
+    std::vector<std::size_t>   range_total; // particles in each thread's range of cells
   };
 } // namespace seiche::sph

@@ -13,6 +13,7 @@
 #include <seiche/sph/dynamic_boundary_wall.h>
 #include <seiche/sph/fluid_parameters.h>
 #include <seiche/sph/tait_equation_of_state.h>
+#include <seiche/sph/thread_count_tuner.h>
 
 #include <array>
 #include <cstdint>
@@ -85,6 +86,13 @@ namespace seiche::sph
     /// Step until time t exactly (the last step shortened).
     void advance_to(double t);
 
+    /// Whether each step chooses its thread count (up to OpenMP's, omp_get_max_threads) by
+    /// measuring (ThreadCountTuner; the default), or runs on OpenMP's count. The results are
+    /// the same either way.
+    void set_adaptive_threads(bool adaptive) { adaptive_threads = adaptive; }
+    /// The thread count of the latest step.
+    unsigned int last_thread_count() const { return last_team; }
+
     DynamicBoundaryWall<dim>       &body(unsigned int b) { return bodies[b]; }
     const DynamicBoundaryWall<dim> &body(unsigned int b) const { return bodies[b]; }
     unsigned int                    n_bodies() const { return bodies.size(); }
@@ -151,10 +159,34 @@ namespace seiche::sph
     void sort_particles();
     void place_walls(double time);
     void compute_rates();
-    template <class Kernel>
-    void compute_rates_with(const Kernel &kernel);
-    void   record_wrenches(double time, double dt);
     double stable_time_step() const;
+
+    // The parts of a step. Those marked "in a region" are run by every thread of the
+    // enclosing parallel region (or by one thread outside any).
+    /// Sizes the work arrays for the particle count and `team` threads. Not in a region.
+    void         size_arrays(unsigned int team);
+    unsigned int team_size() const;
+    void         reset_totals(unsigned int team);
+    /// The interaction count and the stable time step's maxima of the latest evaluation.
+    void         collect_rates(unsigned int team);
+    /// Particle `from` of pos, vel, … to index `to` of pos0, vel0, … (the sort's targets).
+    void copy_particle(std::size_t from, std::size_t to);
+    void swap_sorted_arrays();
+    /// The pair loop's PairReal copies of particle i of the given arrays.
+    void mirror(std::size_t i, const std::array<std::vector<double>, dim> &x,
+                const std::array<std::vector<double>, dim> &v, const std::vector<double> &r,
+                const std::vector<float> &mass, const std::vector<std::int32_t> &body);
+    void place_wall_particle(std::size_t i, const std::vector<RigidBodyState> &states);
+    Eigen::Vector3d tank_acceleration_at(double time) const;
+    /// The rates from the mirrors, in a region; the tank's acceleration enters the Fourtakas
+    /// diffusion.
+    void pair_loop(const Eigen::Vector3d &tank_acc, bool end_with_barrier);
+    template <class Kernel>
+    void pair_loop_with(const Kernel &kernel, const Eigen::Vector3d &tank_acc);
+    /// The wrench of the wall particles of chunk k on each body, about the bodies' origins.
+    void wrench_chunk(std::size_t k, const std::vector<RigidBodyState> &states);
+    /// The sum of the chunks' wrenches, recorded with weight dt (eq. 15).
+    void record_wrenches(double dt);
 
     /// Guards: why a fluid particle breaks one (guard_kept: none; penetrated_wall + b: body b's wall).
     enum GuardViolation : std::int8_t { guard_kept = 0, bad_density, left_domain, penetrated_wall };
@@ -183,7 +215,7 @@ namespace seiche::sph
     std::vector<std::int32_t>            body_of, wall_slot;
     std::size_t                          n_fluid = 0;
 
-    // State at the start of a step (symplectic predictor–corrector).
+    // State at the start of a step (symplectic predictor–corrector); also the sort's targets.
     std::array<std::vector<double>, dim> pos0, vel0;
     std::vector<double>                  rho0;
 
@@ -192,10 +224,24 @@ namespace seiche::sph
     std::array<std::vector<PairReal>, dim> fpos, fvel, acc;
     std::vector<PairReal> frho, finv_rho, fpress, fsound, ffluid, fmass, drho, visc_rate;
 
-    // Scratch space of sort_particles.
-    std::vector<double>       scratch_double;
-    std::vector<float>        scratch_float;
-    std::vector<std::int32_t> scratch_int;
+    // The sort's targets for m, body_of, wall_slot (pos0, vel0, rho0 for the others).
+    std::vector<float>        m0;
+    std::vector<std::int32_t> body_of0, wall_slot0;
+
+    /// What one thread found in a parallel step, a cache line of its own.
+    struct alignas(64) ThreadTotals
+    {
+      double        a_max2 = 0, c_max = 0, visc_max = 0, speed2_max = 0;
+      std::uint64_t interactions = 0;
+      std::size_t   flagged = 0, not_finite = 0, outside = 0;
+    };
+    std::vector<ThreadTotals> totals;
+    /// Per thread, the pair loop's gathered neighbour block (12 arrays).
+    std::vector<std::array<std::vector<PairReal>, 12>> pair_buffers;
+    /// Per chunk of particles and body, the wall particles' wrench.
+    std::vector<Wrench> wrench_partials;
+    /// Of the latest evaluation: the largest fluid |a|², sound speed and viscous rate.
+    double a_max2 = 0, c_max = 0, visc_max = 0;
     /// Per particle, why exclude_particles() removes it this step (GuardViolation).
     std::vector<std::int8_t> exclusion_reason;
 
@@ -203,6 +249,10 @@ namespace seiche::sph
     unsigned long steps        = 0;
     std::uint64_t interactions = 0;
     bool          initialized  = false;
+
+    bool             adaptive_threads = true;
+    ThreadCountTuner tuner;
+    unsigned int     last_team = 1;
 
     /// Acceleration of body 0, the tank, at the time of the latest place_walls (m/s², world).
     Eigen::Vector3d tank_acceleration = Eigen::Vector3d::Zero();
