@@ -63,6 +63,8 @@ namespace seiche::sph
         offsets.assign(size, 0);
       }
     range_total.resize(std::max(max_threads, 1u));
+    range_occupied.resize(std::max(max_threads, 1u));
+    occupied.resize(n);
   }
 
   template <int dim>
@@ -76,24 +78,32 @@ namespace seiche::sph
   {
     // Each thread sums a range of cells over all threads' counts, then, once the ranges'
     // totals are known, turns its range into slots (cell-major, thread-minor: a cell's
-    // particles stay in index order) and clears its counts for the next sort.
+    // particles stay in index order), lists its occupied cells and clears its counts for the
+    // next sort.
     const std::size_t n_c = n_total_cells();
     const std::size_t c0 = n_c * thread / n_threads, c1 = n_c * (thread + 1) / n_threads;
-    std::size_t       total = 0;
-    for (unsigned int p = 0; p < n_threads; ++p)
-      {
-        const std::uint32_t *row = counts.data() + p * n_c;
-        for (std::size_t c = c0; c < c1; ++c)
-          total += row[c];
-      }
-    range_total[thread] = total;
-#pragma omp barrier
-    std::size_t base = 0;
-    for (unsigned int p = 0; p < thread; ++p)
-      base += range_total[p];
+    std::size_t       total = 0, n_occ = 0;
     for (std::size_t c = c0; c < c1; ++c)
       {
-        cell_start[c] = std::uint32_t(base);
+        std::uint32_t in_cell = 0;
+        for (unsigned int p = 0; p < n_threads; ++p)
+          in_cell += counts[p * n_c + c];
+        total += in_cell;
+        n_occ += in_cell > 0;
+      }
+    range_total[thread]    = total;
+    range_occupied[thread] = n_occ;
+#pragma omp barrier
+    std::size_t base = 0, k = 0;
+    for (unsigned int p = 0; p < thread; ++p)
+      {
+        base += range_total[p];
+        k += range_occupied[p];
+      }
+    for (std::size_t c = c0; c < c1; ++c)
+      {
+        cell_start[c]               = std::uint32_t(base);
+        const std::size_t cell_base = base;
         for (unsigned int p = 0; p < n_threads; ++p)
           {
             std::uint32_t &count = counts[p * n_c + c];
@@ -101,9 +111,14 @@ namespace seiche::sph
             base += count;
             count = 0;
           }
+        if (base > cell_base)
+          occupied[k++] = std::uint32_t(c);
       }
     if (thread + 1 == n_threads)
-      cell_start[n_c] = std::uint32_t(base);
+      {
+        cell_start[n_c] = std::uint32_t(base);
+        n_occupied      = k;
+      }
 #pragma omp barrier
   }
 

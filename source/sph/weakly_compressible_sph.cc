@@ -253,38 +253,59 @@ namespace seiche::sph
   }
 
   template <int dim>
-  inline void WeaklyCompressibleSPH<dim>::mirror(const std::size_t                          i,
-                                                 const std::array<std::vector<double>, dim> &x,
-                                                 const std::array<std::vector<double>, dim> &v,
-                                                 const std::vector<double>                  &r,
-                                                 const std::vector<float>                   &mass,
-                                                 const std::vector<std::int32_t>            &body)
+  void WeaklyCompressibleSPH<dim>::mirror(const std::array<std::vector<double>, dim> &x,
+                                          const std::array<std::vector<double>, dim> &v,
+                                          const std::vector<double>                  &r,
+                                          const std::vector<float>                   &mass,
+                                          const std::vector<std::int32_t>            &body)
   {
     // Tait (eq. 7), p = B (x^γ − 1) and c = c0 x^((γ−1)/2) with x = ρ/ρ0: for the usual γ = 7
-    // by multiplications (p from x⁷, c = c0 x³), else by pow.
-    for (int d = 0; d < dim; ++d)
-      {
-        fpos[d][i] = PairReal(x[d][i] - domain_lower[d]);
-        fvel[d][i] = PairReal(v[d][i]);
-      }
-    const double rho_i = r[i], x_rho = rho_i / prm.reference_density;
-    double       x_gamma, x_sound;
+    // by multiplications (p from x⁷, c = c0 x³), so that the loop vectorises; else by pow.
+    const std::size_t n       = r.size();
+    const double      rho_ref = prm.reference_density, b = eos.b, c0 = prm.speed_of_sound;
+    // Loops without barriers between them; every array is reached through a local pointer,
+    // so that the loops vectorise.
+    const auto loops = [&](const auto tait) {
+      for (int d = 0; d < dim; ++d)
+        {
+          const double *xd = x[d].data(), *vd = v[d].data(), lower = domain_lower[d];
+          PairReal     *fx = fpos[d].data(), *fv = fvel[d].data();
+#pragma omp for simd schedule(static) nowait
+          for (std::size_t i = 0; i < n; ++i)
+            {
+              fx[i] = PairReal(xd[i] - lower);
+              fv[i] = PairReal(vd[i]);
+            }
+        }
+      const double       *ri = r.data();
+      const float        *mi = mass.data();
+      const std::int32_t *bi = body.data();
+      PairReal *rho_f = frho.data(), *inv_rho_f = finv_rho.data(), *p_f = fpress.data(),
+               *c_f = fsound.data(), *fluid_f = ffluid.data(), *mass_f = fmass.data();
+#pragma omp for simd schedule(static) nowait
+      for (std::size_t i = 0; i < n; ++i)
+        {
+          double x_gamma, x_sound;
+          tait(ri[i] / rho_ref, x_gamma, x_sound);
+          rho_f[i]     = PairReal(ri[i]);
+          inv_rho_f[i] = PairReal(1. / ri[i]);
+          p_f[i]       = PairReal(b * (x_gamma - 1.));
+          c_f[i]       = PairReal(c0 * x_sound);
+          fluid_f[i]   = bi[i] < 0 ? PairReal(1) : PairReal(0);
+          mass_f[i]    = PairReal(mi[i]);
+        }
+    };
     if (prm.gamma == 7.)
-      {
+      loops([](const double x_rho, double &x_gamma, double &x_sound) {
         x_sound = x_rho * x_rho * x_rho;
         x_gamma = x_sound * x_sound * x_rho;
-      }
+      });
     else
-      {
-        x_gamma = std::pow(x_rho, prm.gamma);
-        x_sound = std::pow(x_rho, 0.5 * (prm.gamma - 1.));
-      }
-    frho[i]     = PairReal(rho_i);
-    finv_rho[i] = PairReal(1. / rho_i);
-    fpress[i]   = PairReal(eos.b * (x_gamma - 1.));
-    fsound[i]   = PairReal(prm.speed_of_sound * x_sound);
-    ffluid[i]   = body[i] < 0 ? PairReal(1) : PairReal(0);
-    fmass[i]    = PairReal(mass[i]);
+      loops([gamma = prm.gamma](const double x_rho, double &x_gamma, double &x_sound) {
+        x_gamma = std::pow(x_rho, gamma);
+        x_sound = std::pow(x_rho, 0.5 * (gamma - 1.));
+      });
+#pragma omp barrier
   }
 
   template <int dim>
@@ -302,11 +323,21 @@ namespace seiche::sph
       }
   }
 
+  namespace
+  {
+    bool same_state(const RigidBodyState &a, const RigidBodyState &b)
+    {
+      return a.position == b.position && a.rotation == b.rotation && a.velocity == b.velocity &&
+             a.angular_velocity == b.angular_velocity;
+    }
+  } // namespace
+
   template <int dim>
   void WeaklyCompressibleSPH<dim>::place_walls(const double time)
   {
     const std::vector<RigidBodyState> states = body_states(time);
     tank_acceleration                        = tank_acceleration_at(time);
+    placed_states                            = states;
     const std::size_t n                      = rho.size();
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
@@ -362,15 +393,12 @@ namespace seiche::sph
   template <int dim>
   void WeaklyCompressibleSPH<dim>::compute_rates()
   {
-    const std::size_t  n    = rho.size();
     const unsigned int team = team_size();
     size_arrays(team);
     reset_totals(team);
 #pragma omp parallel num_threads(team)
     {
-#pragma omp for schedule(static)
-      for (std::size_t i = 0; i < n; ++i)
-        mirror(i, pos, vel, rho, m, body_of);
+      mirror(pos, vel, rho, m, body_of);
       pair_loop(tank_acceleration, false);
     }
     collect_rates(team);
@@ -445,12 +473,11 @@ namespace seiche::sph
     {
       auto &buffer = pair_buffers[thread];
       Real *B[12];
-#pragma omp for schedule(dynamic, 16) nowait
-      for (std::size_t cell = 0; cell < cells.n_total_cells(); ++cell)
+#pragma omp for schedule(dynamic, 8) nowait
+      for (std::size_t k = 0; k < cells.n_occupied_cells(); ++k)
         {
+          const std::uint32_t cell  = cells.occupied_cell(k);
           const std::uint32_t first = cells.cell_begin(cell), last = cells.cell_end(cell);
-          if (first == last)
-            continue;
           // The block's contiguous index ranges, then each array copied range by range.
           std::array<std::pair<std::uint32_t, std::uint32_t>, max_ranges> ranges;
           std::size_t n_ranges = 0, len = 0;
@@ -670,6 +697,15 @@ namespace seiche::sph
     const std::size_t n            = rho.size();
     const double      t_half = t + 0.5 * dt, t_end = t + dt;
     const std::vector<RigidBodyState> half = body_states(t_half), end = body_states(t_end);
+    // A body whose state is that of its particles' latest placement (a fixed tank) is not
+    // placed again: the same state gives the same positions and velocities.
+    std::vector<char> moved_half(bodies.size()), moved_end(bodies.size());
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      {
+        moved_half[b] = !same_state(half[b], placed_states[b]);
+        moved_end[b]  = !same_state(end[b], half[b]);
+      }
+    placed_states = end;
     const Eigen::Vector3d acc_half = tank_acceleration_at(t_half), acc_end = tank_acceleration_at(t_end);
     const unsigned int    max_team = team_size();
     const unsigned int team = adaptive_threads && max_team > 1 ? tuner.next(max_team) : max_team;
@@ -707,10 +743,11 @@ namespace seiche::sph
           else
             {
               rho[i] = std::max(r, rho_wall_min);
-              place_wall_particle(i, half);
+              if (moved_half[body_of[i]])
+                place_wall_particle(i, half);
             }
-          mirror(i, pos, vel, rho, m, body_of);
         }
+      mirror(pos, vel, rho, m, body_of);
       pair_loop(acc_half, true);
 
       // Corrector with the rates at t + dt/2 (Monaghan 2005; density as in DualSPHysics), and
@@ -742,7 +779,8 @@ namespace seiche::sph
               else
                 {
                   rho[i] = std::max(r, rho_wall_min);
-                  place_wall_particle(i, end);
+                  if (moved_end[body_of[i]])
+                    place_wall_particle(i, end);
                 }
               flagged += guard_violation(i, end) != guard_kept;
               bool finite = std::isfinite(rho[i]);
@@ -770,13 +808,10 @@ namespace seiche::sph
         {
           cells.prefix_sums(thread, n_threads);
           for (std::size_t i = first; i < last; ++i)
-            {
-              const std::uint32_t slot = cells.place(thread, i);
-              copy_particle(i, slot);
-              mirror(slot, pos0, vel0, rho0, m0, body_of0);
-            }
+            copy_particle(i, cells.place(thread, i));
           // The sorted state is in pos0 …, swapped in once the region ends.
 #pragma omp barrier
+          mirror(pos0, vel0, rho0, m0, body_of0);
           pair_loop(acc_end, false);
           if (thread == 0)
             sorted = true;

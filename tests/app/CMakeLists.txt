@@ -9,3 +9,5 @@ seiche_add_test(NAME app_platform_superelement SOURCES platform_superelement_tes
   LIBRARIES seiche_io seiche_test_common TIMEOUT 600)
 seiche_add_test(NAME app_peak_cell SOURCES peak_cell_test.cc
   LIBRARIES seiche_io seiche_test_common TIMEOUT 300)
+seiche_add_test(NAME app_openmp_environment SOURCES openmp_environment_test.cc
+  LIBRARIES seiche_sph seiche_test_common TIMEOUT 60)

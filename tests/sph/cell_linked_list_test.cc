@@ -109,13 +109,19 @@ TEST(CellLinkedList, ParallelSortIsStable)
       EXPECT_EQ(cells.order(), expected) << threads << " threads";
       for (std::size_t i = 0; i < n; ++i)
         ASSERT_EQ(cells.cell_of(i), cell(expected[i]));
-      std::size_t total = 0;
+      std::size_t                total = 0;
+      std::vector<std::uint32_t> occupied, listed;
       for (std::uint32_t c = 0; c < cells.n_total_cells(); ++c)
         {
           EXPECT_EQ(cells.cell_begin(c), total);
           total = cells.cell_end(c);
+          if (cells.cell_end(c) > cells.cell_begin(c))
+            occupied.push_back(c);
         }
       EXPECT_EQ(total, n);
+      for (std::size_t k = 0; k < cells.n_occupied_cells(); ++k)
+        listed.push_back(cells.occupied_cell(k));
+      EXPECT_EQ(listed, occupied) << threads << " threads";
     }
   omp_set_num_threads(saved);
 }

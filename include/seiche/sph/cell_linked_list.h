@@ -52,8 +52,9 @@ namespace seiche::sph
       return in;
     }
 
-    /// The cells' index ranges and each thread's first slot per cell, once every particle is
-    /// binned. Called by all n_threads threads of the region (two barriers inside).
+    /// The cells' index ranges, the list of occupied cells and each thread's first slot per
+    /// cell, once every particle is binned. Called by all n_threads threads of the region
+    /// (two barriers inside).
     void prefix_sums(unsigned int thread, unsigned int n_threads);
 
     /// The sorted index of particle i (binned by `thread`; each particle placed once).
@@ -129,6 +130,10 @@ namespace seiche::sph
 
     std::size_t n_total_cells() const { return cell_start.size() - 1; }
 
+    /// The cells that hold particles, in increasing order (most of a domain box is empty).
+    std::size_t   n_occupied_cells() const { return n_occupied; }
+    std::uint32_t occupied_cell(const std::size_t k) const { return occupied[k]; }
+
     /// First and one-past-last sorted index of the particles in a cell.
     std::uint32_t cell_begin(const std::uint32_t cell) const { return cell_start[cell]; }
     std::uint32_t cell_end(const std::uint32_t cell) const { return cell_start[cell + 1]; }
@@ -143,6 +148,9 @@ namespace seiche::sph
     std::vector<std::uint32_t>     unsorted_cell, permutation;
     // Per thread and cell: particles binned (zero between sorts), then next free slot.
     std::vector<std::uint32_t> counts, offsets;
-    std::vector<std::size_t>   range_total; // particles in each thread's range of cells
+    // Per thread's range of cells: particles, occupied cells.
+    std::vector<std::size_t>   range_total, range_occupied;
+    std::vector<std::uint32_t> occupied;
+    std::size_t                n_occupied = 0;
   };
 } // namespace seiche::sph

@@ -22,9 +22,9 @@ namespace seiche::sph
 
     /// Steps on the current count between trials: it starts at first_interval, doubles (up to
     /// max_interval) after each trial that keeps the count, and falls back after a change.
-    static constexpr unsigned int first_interval = 32, max_interval = 1024;
+    static constexpr unsigned int first_interval = 16, max_interval = 1024;
     /// Steps of a trial, and the factor by which its mean time must beat the recent mean.
-    static constexpr unsigned int trial_steps = 3;
+    static constexpr unsigned int trial_steps = 4;
     static constexpr double       required_gain = 0.93;
 
   private:

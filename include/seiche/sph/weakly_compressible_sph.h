@@ -172,8 +172,8 @@ namespace seiche::sph
     /// Particle `from` of pos, vel, … to index `to` of pos0, vel0, … (the sort's targets).
     void copy_particle(std::size_t from, std::size_t to);
     void swap_sorted_arrays();
-    /// The pair loop's PairReal copies of particle i of the given arrays.
-    void mirror(std::size_t i, const std::array<std::vector<double>, dim> &x,
+    /// The pair loop's PairReal copies of the given arrays, in a region (ends with a barrier).
+    void mirror(const std::array<std::vector<double>, dim> &x,
                 const std::array<std::vector<double>, dim> &v, const std::vector<double> &r,
                 const std::vector<float> &mass, const std::vector<std::int32_t> &body);
     void place_wall_particle(std::size_t i, const std::vector<RigidBodyState> &states);
@@ -253,6 +253,9 @@ namespace seiche::sph
     bool             adaptive_threads = true;
     ThreadCountTuner tuner;
     unsigned int     last_team = 1;
+
+    /// The bodies' states at the latest placement of their wall particles.
+    std::vector<RigidBodyState> placed_states;
 
     /// Acceleration of body 0, the tank, at the time of the latest place_walls (m/s², world).
     Eigen::Vector3d tank_acceleration = Eigen::Vector3d::Zero();
