@@ -473,7 +473,7 @@ namespace seiche::sph
     {
       auto &buffer = pair_buffers[thread];
       Real *B[12];
-#pragma omp for schedule(dynamic, 8) nowait
+#pragma omp for schedule(guided, 4) nowait
       for (std::size_t k = 0; k < cells.n_occupied_cells(); ++k)
         {
           const std::uint32_t cell  = cells.occupied_cell(k);
