@@ -423,8 +423,8 @@ namespace seiche::sph
   // momentum (eq. 6) with Monaghan's artificial viscosity from all j. Wall i (DBC): continuity
   // and the momentum sum from fluid j only; m_i a_i is then the force of the fluid on that
   // wall particle, exactly opposite to the wall's force on the fluid (eq. 12). Run by every
-  // thread of the enclosing parallel region (cells shared out dynamically, no barrier at the
-  // end); each thread's interaction count and the maxima of the stable time step go to its
+  // thread of the enclosing parallel region (the occupied cells on a guided schedule, so that
+  // each thread works mostly on one contiguous block of cells; no barrier at the end); each thread's interaction count and the maxima of the stable time step go to its
   // ThreadTotals.
   template <int dim>
   template <class Kernel>
@@ -673,14 +673,16 @@ namespace seiche::sph
       bodies[b].record_wrench(w[b], dt);
   }
 
-  // One step in one parallel region with four barriers and the pair loop's two, when no
-  // guard fires (else the step ends with the serial exclusion, the sort and the evaluation):
-  //   predictor, walls at t + dt/2, mirrors                         (static)      | barrier
-  //   rates at t + dt/2                                              (dynamic)     | barrier
+  // One step in one parallel region with eight barriers, when no guard fires (else the step
+  // ends with the serial exclusion, the sort and the evaluation):
+  //   predictor, walls at t + dt/2                                   (static)      | barrier
+  //   mirrors                                                        (static)      | barrier
+  //   rates at t + dt/2                                              (guided)      | barrier
   //   per chunk: wrench, corrector, walls at t + dt, guards, binning (own range)   | barrier
-  //   prefix sums of the cell counts                                               | 2 barriers
-  //   sorted copies and their mirrors                                (own range)   | barrier
-  //   rates at t + dt                                                (dynamic)     | barrier
+  //   prefix sums of the cell counts, occupied cells                               | 2 barriers
+  //   sorted copies                                                  (own range)   | barrier
+  //   mirrors                                                        (static)      | barrier
+  //   rates at t + dt                                                (guided)      | end
   // Every result is that of the serial code: the sort is stable, each particle's sums run in
   // the same order on any thread, the maxima are exact, and the wrench is summed per chunk.
   template <int dim>
