@@ -8,6 +8,8 @@ seiche_add_test(NAME sph_hydrostatic_tank SOURCES hydrostatic_tank_test.cc LIBRA
 seiche_add_test(NAME sph_accelerated_tank SOURCES accelerated_tank_test.cc LIBRARIES seiche_sph
   TIMEOUT 120)
 seiche_add_test(NAME sph_dam_break SOURCES dam_break_test.cc LIBRARIES seiche_sph TIMEOUT 300)
+seiche_add_test(NAME sph_dam_break_fine SOURCES dam_break_fine_test.cc LIBRARIES seiche_sph
+  LABELS validation TIMEOUT 1800)
 seiche_add_test(NAME sph_sloshing SOURCES sloshing_test.cc LIBRARIES seiche_sph
   LABELS validation TIMEOUT 3600)
 if(TARGET seiche)

@@ -10,6 +10,7 @@
 
 #include <seiche/sph/probes.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -32,16 +33,18 @@ namespace seiche::sph
     return T * std::sqrt(a / (2. * g));
   }
 
-  /// Advances a dam break of column width a (standing against the wall at x = wall) through
-  /// the table's times and hands each one to report(T, Z measured, Z of the table).
+  /// Advances a dam break of column width a (standing against the wall at x = wall, on the
+  /// bed z = z_bed) through the table's times and hands each one to
+  /// report(T, Z measured, Z of the table); the front is sph::surge_front_position's.
   template <class Simulation, class Report>
   void run_through_martin_moyce(Simulation &sph, const double a, const double wall,
-                                const double g, Report &&report)
+                                const double g, Report &&report, const double z_bed = 0.)
   {
     for (std::size_t k = 0; k < martin_moyce_T.size(); ++k)
       {
         sph.advance_to(martin_moyce_time(martin_moyce_T[k], a, g));
-        report(martin_moyce_T[k], surge_front_position(sph, 0, wall) / a, martin_moyce_Z[k]);
+        report(martin_moyce_T[k], surge_front_position(sph, 0, wall, z_bed) / a,
+               martin_moyce_Z[k]);
       }
   }
 
@@ -49,6 +52,10 @@ namespace seiche::sph
   {
     int    points_compared      = 0; ///< table times inside the record
     double mean_abs_front_error = 0; ///< mean |Z − Z_table| over them (0 if none)
+    double mean_front_error     = 0; ///< mean Z − Z_table, the signed lead (0 if none)
+    double max_abs_front_error  = 0; ///< max |Z − Z_table|
+    /// Per compared table point: T, t (s), Z of the table, Z measured, Z − Z_table.
+    std::vector<double> T, t, Z_table, Z, dZ;
   };
 
   /// A recorded front x(t) (m from the wall) against the table: x interpolated linearly at
@@ -58,20 +65,32 @@ namespace seiche::sph
                                                          const double a, const double g)
   {
     MartinMoyceComparison c;
-    double                sum = 0;
     for (std::size_t k = 0; k < martin_moyce_T.size(); ++k)
       {
         const double tk = martin_moyce_time(martin_moyce_T[k], a, g);
         for (std::size_t i = 1; i < t.size(); ++i)
           if (t[i - 1] <= tk && tk <= t[i])
             {
-              const double s = (tk - t[i - 1]) / (t[i] - t[i - 1]);
-              sum += std::abs(((1 - s) * x[i - 1] + s * x[i]) / a - martin_moyce_Z[k]);
+              const double s  = (tk - t[i - 1]) / (t[i] - t[i - 1]);
+              const double Z  = ((1 - s) * x[i - 1] + s * x[i]) / a;
+              const double dZ = Z - martin_moyce_Z[k];
+              c.T.push_back(martin_moyce_T[k]);
+              c.t.push_back(tk);
+              c.Z_table.push_back(martin_moyce_Z[k]);
+              c.Z.push_back(Z);
+              c.dZ.push_back(dZ);
+              c.mean_abs_front_error += std::abs(dZ);
+              c.mean_front_error += dZ;
+              c.max_abs_front_error = std::max(c.max_abs_front_error, std::abs(dZ));
               ++c.points_compared;
               break;
             }
       }
-    c.mean_abs_front_error = c.points_compared > 0 ? sum / c.points_compared : 0.;
+    if (c.points_compared > 0)
+      {
+        c.mean_abs_front_error /= c.points_compared;
+        c.mean_front_error /= c.points_compared;
+      }
     return c;
   }
 } // namespace seiche::sph

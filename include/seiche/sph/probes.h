@@ -5,6 +5,8 @@
 
 #include <seiche/sph/weakly_compressible_sph.h>
 
+#include <vector>
+
 namespace seiche::sph
 {
   /// Pressure at a point: the Shepard-normalised kernel interpolation over the fluid
@@ -24,6 +26,25 @@ namespace seiche::sph
 
     Point point;
     int   body;
+  };
+
+  /// A pressure sensor of finite size, as experiments have (a transducer's membrane averages
+  /// the pressure over its face): the mean of PressureProbe readings at points spread evenly
+  /// over a patch centred at `centre`, a segment of length `size` along `t1` in 2-D, a square
+  /// size × size spanned by `t1` and `t2` in 3-D (body frame; t1, t2 unit vectors), one point
+  /// per `spacing` or less along each side; size 0 is a point probe. A dry point reads 0 Pa,
+  /// so a half-wetted sensor reads about half the pressure, as a membrane does.
+  template <int dim>
+  class PatchPressureProbe
+  {
+  public:
+    using Point = Eigen::Matrix<double, dim, 1>;
+    PatchPressureProbe(const Point &centre, const Point &t1, const Point &t2, double size,
+                       double spacing, int body = 0);
+
+    double measure(const WeaklyCompressibleSPH<dim> &sph) const;
+
+    std::vector<PressureProbe<dim>> points;
   };
 
   /// Free-surface elevation along a vertical line of a body frame: the highest z at which the
@@ -48,10 +69,21 @@ namespace seiche::sph
     int    body;
   };
 
-  /// Surge front of a dam break: the largest x (body frame) of a fluid particle that has at
-  /// least one fluid neighbour (a lone spray particle is not the front), minus x_wall.
+  /// Surge front of a dam break on the bed z = z_bed (body frame), measured from x_wall: the
+  /// largest x at which the kernel fluid fraction Σ V_j W(|p − x_j|) reaches 1/2 on the line
+  /// z = z_bed + h (in 3-D at y = 0), searched from beyond the furthest fluid particle back
+  /// towards the wall in steps of Δx/4 and interpolated linearly. One h above the bed, a
+  /// layer of water on the bed fills more than half of the kernel support in spite of the
+  /// DBC gap; a tongue thinner than about h, or single particles ahead of it, do not count,
+  /// so the front converges with Δx instead of running ahead with the thinnest resolved film
+  /// (doc/validation.md §3). 0 when no point of the line reaches 1/2.
   template <int dim>
-  double surge_front_position(const WeaklyCompressibleSPH<dim> &sph, int body, double x_wall);
+  double surge_front_position(const WeaklyCompressibleSPH<dim> &sph, int body, double x_wall,
+                              double z_bed = 0.);
+
+  /// The kernel fluid fraction Σ_j (m_j/ρ_j) W(|x − x_j|) over the fluid at world point x.
+  template <int dim>
+  double fluid_fraction(const WeaklyCompressibleSPH<dim> &sph, const Eigen::Matrix<double, dim, 1> &x);
 
   /// World position of a body-frame point at the simulation's current time.
   template <int dim>
