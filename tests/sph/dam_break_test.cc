@@ -8,8 +8,8 @@
 // +0.287 (an independent implementation of the same scheme: +0.22 and +0.28), +0.316 at
 // a/Δx = 80 (tests/sph/dam_break_fine_test.cc). The lead does not shrink with resolution:
 // it grows by 0.047 then 0.029, converging near +0.36 (Richardson). It is the scheme's, not
-// the front measure's: the experiment's column was released by a gate that took time to
-// open, and the DBC bed is free-slip for the inviscid WCSPH front (doc/validation.md §3). A
+// the front measure's (WCSPH runs ahead of the experiment, whose column was not released
+// instantly; doc/validation.md §3). A
 // wrong kernel constant, sound speed or wall force moves the front by more than 0.3 and
 // leaves the band.
 

@@ -107,16 +107,22 @@ TEST_F(SphScenes, DamBreakAnd3DSloshingRun)
 {
   const fs::path dam = fs::path("sph_scene_runs") / "dam_break";
   const Result   r   = run_seiche("set Scene = sph dam break 2d\n"
-                                  "subsection Dam break\n set End time = 0.02\nend\n"
+                                  "subsection Dam break\n set End time = 0.025\nend\n"
                                   "subsection Fluid\n set Particle spacing = 0.005\nend\n",
                                   dam);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(first_line(dam / "front.csv"), "time_s,front_m");
   const auto summary = seiche::io::read_json(dam / "summary.json");
   EXPECT_DOUBLE_EQ(summary["column_width_m"].get<double>(), 0.05715);
-  // At t = 0 the front is the column's width (particle centres: a − Δx/2).
+  EXPECT_DOUBLE_EQ(summary["column_height_m"].get<double>(), 2. * 0.05715);
+  // At t = 0 the front is the column's width: the fluid fraction of the lattice falls to 1/2
+  // at its edge, within a quarter of the kernel support 2h = 2√2 Δx.
   const auto front = seiche::io::read_csv(dam / "front.csv");
-  EXPECT_NEAR(front.rows.front()[1], 0.05715, 0.005);
+  EXPECT_NEAR(front.rows.front()[1], 0.05715, 0.5 * std::sqrt(2.) * 0.005);
+  // The table's first time T = 0.41 is t = 0.41 √(a/2g) = 0.0221 s, inside the 0.025 s run:
+  // one point compared.
+  EXPECT_EQ(summary["martin_moyce"]["points_compared"].get<int>(), 1);
+  EXPECT_EQ(first_line(dam / "front_vs_martin_moyce.csv"), "T,time_s,Z_table,Z,dZ");
 
   const fs::path tank3 = fs::path("sph_scene_runs") / "sloshing_3d";
   const Result   r3    = run_seiche("set Scene = sph sloshing prescribed 3d\n"
@@ -128,9 +134,58 @@ TEST_F(SphScenes, DamBreakAnd3DSloshingRun)
   EXPECT_FALSE(seiche::io::read_json(tank3 / "summary.json").contains("breadth_m"));
 }
 
+// Wall pressure sensors of the dam break: at t = 0 the column is hydrostatic (its lattice is
+// initialised so), p = ρ g (H − z) with H = 2a, so a sensor on the column's wall reads the
+// pressure at its centre's height (the mean of a linear field over the face), one on the bed
+// under the column ρ g (H − 1.5 h) at its inset, one on the dry right wall 0 Pa. Bad sensors
+// are refused by name.
+TEST_F(SphScenes, DamBreakWallPressureSensors)
+{
+  const double   a = 0.05715, H = 2. * a, rho_g = 1000. * seiche::physical_constants::gravity;
+  const double   dx = 0.005, h = std::sqrt(2.) * dx;
+  const fs::path dam = fs::path("sph_scene_runs") / "dam_break_sensors";
+  const Result   r   = run_seiche(
+    "set Scene = sph dam break 2d\n"
+    "subsection Dam break\n set End time = 0.002\n"
+    " set Pressure sensors = wall: left, 0.04, 0.02; bed: bottom, 0.025, 0.01; dry: right, 0.05, 0.01\n"
+    "end\n"
+    "subsection Fluid\n set Particle spacing = 0.005\nend\n"
+    "subsection Output\n set Particle output interval = 0\nend\n",
+    dam);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(first_line(dam / "probes.csv"), "time_s,wall_Pa,bed_Pa,dry_Pa");
+  const auto probes = seiche::io::read_csv(dam / "probes.csv");
+  const auto &start = probes.rows.front();
+  EXPECT_NEAR(start[probes.column("wall_Pa")], rho_g * (H - 0.04), 0.05 * rho_g * H);
+  EXPECT_NEAR(start[probes.column("bed_Pa")], rho_g * (H - 1.5 * h), 0.05 * rho_g * H);
+  EXPECT_EQ(start[probes.column("dry_Pa")], 0.);
+  const auto summary = seiche::io::read_json(dam / "summary.json");
+  ASSERT_EQ(summary["pressure_sensors"].size(), 3u);
+  EXPECT_EQ(summary["pressure_sensors"][1]["wall"], "bottom");
+
+  const std::pair<std::string, std::string> bad[] = {
+    {"a: side, 0.01, 0.01", "wall left, right, bottom or top"},
+    {"a: right, 0.25, 0.01", "sensor 'a' with its face"},
+    {"a: right, 0.01, 0.01; a: left, 0.01, 0.01", "distinct sensor names"},
+  };
+  int k = 0;
+  for (const auto &[sensors, message] : bad)
+    {
+      const fs::path dir = fs::path("sph_scene_runs") / ("dam_break_bad_" + std::to_string(k++));
+      const Result   rb  = run_seiche("set Scene = sph dam break 2d\nsubsection Dam break\n"
+                                      " set Pressure sensors = " + sensors + "\nend\n",
+                                      dir);
+      EXPECT_NE(rb.status, 0) << sensors;
+      EXPECT_NE(rb.output.find(message), std::string::npos) << rb.output;
+      EXPECT_NE(rb.output.find("Pressure sensors"), std::string::npos) << rb.output;
+      EXPECT_FALSE(fs::exists(dir / "summary.json")) << sensors;
+    }
+}
+
 // The run's Mach number max|v|/c0 in summary.json, with a warning above 0.1 (a dam break with
 // a low c0 = 3 m/s: the front reaches ~1 m/s in 0.05 s); `auto flow` sizes c0 to 10 × the
-// dam-break front speed 2 √(g a) (Ritter), twice the `auto` c0 = 10 √(g a).
+// dam-break front speed 2 √(g H) (Ritter) of the column of height H, twice the `auto`
+// c0 = 10 √(g H).
 TEST_F(SphScenes, MachNumberAndAutoFlowSpeedOfSound)
 {
   const fs::path dam = fs::path("sph_scene_runs") / "dam_break_low_c0";
@@ -161,7 +216,9 @@ TEST_F(SphScenes, MachNumberAndAutoFlowSpeedOfSound)
   ASSERT_EQ(rf.status, 0) << rf.output;
   const auto   flow_summary = seiche::io::read_json(flow / "summary.json");
   const double a            = 0.05715, g = seiche::physical_constants::gravity;
-  EXPECT_NEAR(flow_summary["speed_of_sound_m_s"].get<double>(), 10. * 2. * std::sqrt(g * a), 1e-9);
+  // Ritter's front speed 2 √(g H) of the default column, H = 2a.
+  EXPECT_NEAR(flow_summary["speed_of_sound_m_s"].get<double>(), 10. * 2. * std::sqrt(g * 2. * a),
+              1e-9);
   EXPECT_LT(flow_summary["mach_number"].get<double>(), 0.1);
   EXPECT_EQ(rf.output.find("Warning: Mach number"), std::string::npos);
 }
