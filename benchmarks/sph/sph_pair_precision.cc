@@ -64,12 +64,14 @@ int main(int argc, char **argv)
     const double    a = martin_moyce_column_width, g = seiche::physical_constants::gravity;
     FluidParameters prm;
     prm.particle_spacing = a / 40.;
-    prm.speed_of_sound   = 10. * std::sqrt(g * a);
+    prm.speed_of_sound   = 10. * std::sqrt(g * 2. * a);
     RectangularTank tank;
     tank.length       = 6. * a;
-    tank.height       = 2. * a;
+    tank.height       = 4. * a;
     const double wall = -0.5 * tank.length;
-    auto sph = make_tank(prm, tank, [&](const Eigen::Vector2d &p) { return p[0] < wall + a && p[1] < a; });
+    // Martin and Moyce's n² = 2 column, a wide and 2a high (doc/validation.md §3).
+    auto sph = make_tank(prm, tank,
+                         [&](const Eigen::Vector2d &p) { return p[0] < wall + a && p[1] < 2. * a; });
     double error = 0;
     run_through_martin_moyce(*sph, a, wall, g, [&](double T, double z, double Z) {
       error += std::abs(z - Z) / martin_moyce_T.size();
