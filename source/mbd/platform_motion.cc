@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace seiche::mbd
@@ -57,13 +55,16 @@ namespace seiche::mbd
   PoseOffset HarmonicMotion::offset(const double time) const
   {
     PoseOffset o;
-    if (time <= t0)
+    // With the ramp the motion starts from zero; without it each term holds its start value
+    // A sin φ before t₀, so that the pose is continuous (a cosine, φ = π/2, starts at rest).
+    if (time <= t0 && ramp > 0)
       return o;
-    const double s = ramp > 0 ? smooth_ramp((time - t0) / ramp) : 1.0;
+    const double tau = std::max(time - t0, 0.0);
+    const double s   = ramp > 0 ? smooth_ramp(tau / ramp) : 1.0;
     for (const Term &term : terms)
       {
         const double value =
-          s * term.amplitude * std::sin(2 * M_PI * (time - t0) / term.period + term.phase);
+          s * term.amplitude * std::sin(2 * M_PI * tau / term.period + term.phase);
         if (term.dof < 3)
           o.translation(term.dof) += value;
         else
@@ -73,57 +74,12 @@ namespace seiche::mbd
   }
 
   TabulatedMotion::TabulatedMotion(const std::filesystem::path &file)
-  {
-    std::ifstream in(file);
-    if (!in)
-      throw std::invalid_argument("motion table '" + file.string() + "' cannot be read");
-    std::string line;
-    unsigned    line_number = 0;
-    while (std::getline(in, line))
-      {
-        ++line_number;
-        std::replace(line.begin(), line.end(), ',', ' ');
-        const auto first = line.find_first_not_of(" \t\r");
-        if (first == std::string::npos || line[first] == '#')
-          continue;
-        if (std::isalpha(static_cast<unsigned char>(line[first])))
-          {
-            if (times.empty())
-              continue; // header row
-            throw std::invalid_argument("motion table '" + file.string() + "', line " +
-                                        std::to_string(line_number) + ": expected 7 numbers");
-          }
-        std::istringstream          row(line);
-        double                      t;
-        Eigen::Matrix<double, 6, 1> v;
-        if (!(row >> t >> v(0) >> v(1) >> v(2) >> v(3) >> v(4) >> v(5)))
-          throw std::invalid_argument("motion table '" + file.string() + "', line " +
-                                      std::to_string(line_number) +
-                                      ": expected 7 numbers (time x y z roll pitch yaw)");
-        if (!times.empty() && !(t > times.back()))
-          throw std::invalid_argument("motion table '" + file.string() + "', line " +
-                                      std::to_string(line_number) + ": times must increase");
-        times.push_back(t);
-        values.push_back(v);
-      }
-    if (times.size() < 2)
-      throw std::invalid_argument("motion table '" + file.string() + "' needs at least 2 rows");
-  }
+    : motion(file)
+  {}
 
   PoseOffset TabulatedMotion::offset(const double time) const
   {
-    Eigen::Matrix<double, 6, 1> v;
-    if (time <= times.front())
-      v = values.front();
-    else if (time >= times.back())
-      v = values.back();
-    else
-      {
-        const auto   it = std::upper_bound(times.begin(), times.end(), time);
-        const auto   k  = static_cast<std::size_t>(it - times.begin());
-        const double w  = (time - times[k - 1]) / (times[k] - times[k - 1]);
-        v               = (1 - w) * values[k - 1] + w * values[k];
-      }
+    const MotionTable::Vector6 v = motion.value(time);
     return PoseOffset{v.head<3>(), v.tail<3>()};
   }
 } // namespace seiche::mbd

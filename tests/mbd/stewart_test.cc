@@ -116,18 +116,36 @@ TEST(PlatformMotion, RampIsC2AndTheSwayStartsAfterTheRest)
 
 TEST(PlatformMotion, TableIsInterpolatedAndCheckedWhenRead)
 {
+  // A table of a C² curve sampled every 0.05 s: x = A s(t/2) (the ramp polynomial, at rest at
+  // both ends), yaw = 2x. The spline reproduces it to the sampling's O(h⁴) and holds the
+  // end pose outside the table.
   const std::string path = "motion_table_test.csv";
+  const double      A    = 0.1;
   {
     std::ofstream out(path);
-    out << "# a two-row table\ntime,x,y,z,roll,pitch,yaw\n0,0,0,0,0,0,0\n2,0.1,0,-0.02,0,0,0.2\n";
+    out << "# a sampled ramp\ntime,x,y,z,roll,pitch,yaw\n";
+    for (int i = 0; i <= 40; ++i)
+      out << 0.05 * i << "," << A * smooth_ramp(0.025 * i) << ",0,0,0,0," << 2 * A * smooth_ramp(0.025 * i)
+          << "\n";
   }
   const TabulatedMotion table(path);
-  EXPECT_NEAR(table.offset(0.5).translation.x(), 0.025, 1e-15);
-  EXPECT_NEAR(table.offset(1.0).rotation.z(), 0.1, 1e-15);
-  EXPECT_NEAR(table.offset(5.0).translation.z(), -0.02, 1e-15);
+  EXPECT_NEAR(table.offset(0.53).translation.x(), A * smooth_ramp(0.265), 1e-5);
+  EXPECT_NEAR(table.offset(1.27).rotation.z(), 2 * A * smooth_ramp(0.635), 2e-5);
+  EXPECT_NEAR(table.offset(5.0).translation.x(), A, 1e-15);
+  EXPECT_NEAR(table.offset(-1.0).translation.x(), 0., 1e-15);
   {
     std::ofstream out(path);
-    out << "0,0,0,0,0,0,0\n0,1,0,0,0,0,0\n";
+    out << "0,0,0,0,0,0,0\n0,1,0,0,0,0,0\n1,1,0,0,0,0,0\n";
   }
   EXPECT_THROW(TabulatedMotion{path}, std::invalid_argument);
+}
+
+TEST(PlatformMotion, SineWithPhaseWithoutRampStartsAtItsValue)
+{
+  // x = A sin(ω(t − t₀) + π/2) without the ramp: a cosine, held at its crest A until t₀.
+  const double         A = 0.05, T = 2.0, t0 = 0.5;
+  const HarmonicMotion cosine({{0, A, T, M_PI / 2}}, t0, 0.0);
+  EXPECT_NEAR(cosine.offset(0.0).translation.x(), A, 1e-15);
+  EXPECT_NEAR(cosine.offset(t0 + T / 4).translation.x(), 0., 1e-15);
+  EXPECT_NEAR(cosine.offset(t0 + T / 2).translation.x(), -A, 1e-15);
 }

@@ -155,6 +155,27 @@ namespace seiche
       rate2 = (2. * c2 + u * (6. * c3 + u * (12. * c4 + u * 20. * c5))) / (H * H);
     }
 
+    /// The largest |value| and |rate| of each column over the table (rates sampled at 16
+    /// points per interval), e.g. for a domain's margin or a speed of sound.
+    Vector6 max_abs_value() const
+    {
+      Vector6 m = Vector6::Zero();
+      for (const Vector6 &p : positions)
+        m = m.cwiseMax(p.cwiseAbs());
+      return m;
+    }
+    Vector6 max_abs_rate() const
+    {
+      Vector6 m = Vector6::Zero(), p, v, a;
+      for (std::size_t k = 0; k + 1 < times.size(); ++k)
+        for (int j = 0; j < 16; ++j)
+          {
+            evaluate(times[k] + (j + 0.5) / 16. * (times[k + 1] - times[k]), p, v, a);
+            m = m.cwiseMax(v.cwiseAbs());
+          }
+      return m;
+    }
+
     Vector6 value(const double t) const
     {
       Vector6 p, v, a;

@@ -2,9 +2,12 @@
 // Harmonic motions (the paper's sway, any of the six motions as sums of sines) start after a
 // rest and ramp their amplitude with the C² envelope s(τ) = 10τ³ − 15τ⁴ + 6τ⁵ (doc/validation.md
 // §1), so the actuators start without a velocity jump; a ramp of zero length gives the paper's
-// abrupt start. Tables are read from a file and interpolated linearly.
+// abrupt start (a term's phase then holds its value A sin φ until t₀, so a cosine starts at
+// rest at its crest). Tables are read from a file in the one format of seiche/base/motion_table.h
+// and interpolated with continuous velocity and acceleration.
 #pragma once
 
+#include <seiche/base/motion_table.h>
 #include <seiche/mbd/stewart_kinematics.h>
 
 #include <filesystem>
@@ -69,14 +72,15 @@ namespace seiche::mbd
   class TabulatedMotion : public PlatformMotion
   {
   public:
-    /// Rows `time x y z roll pitch yaw` (s, m, rad), separated by blanks or commas; lines
-    /// starting with '#' and a header line of names are skipped. Times must increase.
+    /// Rows `time x y z roll pitch yaw` (s, m, rad): seiche::MotionTable's format and checks
+    /// (std::invalid_argument naming the file and line).
     explicit TabulatedMotion(const std::filesystem::path &file);
 
     PoseOffset offset(double time) const override;
 
+    const MotionTable &table() const { return motion; }
+
   private:
-    std::vector<double>                      times;
-    std::vector<Eigen::Matrix<double, 6, 1>> values;
+    MotionTable motion;
   };
 } // namespace seiche::mbd

@@ -1,8 +1,11 @@
-// Fluid-only sloshing in the reference tank (doc/validation.md §1) moved by a prescribed sway with
-// the C² ramp: pressures at P1 and P2, the free surface near both end walls, and the fluid's
-// force and moment on the tank. One template for the 2-D slice and the 3-D tank; 2-D forces
-// are whole-tank values (per unit breadth × breadth).
+// Fluid-only sloshing in the reference tank (doc/validation.md §1) moved by a prescribed motion
+// (a sway with phase, with or without the C² ramp, or a motion table): pressures at P1, P2 and
+// any listed probes, the free surface near both end walls and at any listed wave gauges, and
+// the fluid's force and moment on the tank. One template for the 2-D slice and the 3-D tank;
+// 2-D forces are whole-tank values (per unit breadth × breadth).
+#include <seiche/app/parameter_parsing.h>
 #include <seiche/app/scenes.h>
+#include <seiche/base/physical_constants.h>
 #include <seiche/io/csv_writer.h>
 #include <seiche/io/summary_json.h>
 #include <seiche/sph/prescribed_sway.h>
@@ -12,6 +15,10 @@
 #include "sph_scene_common.h"
 
 #include <cmath>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace seiche::app
 {
@@ -42,6 +49,16 @@ namespace seiche::app
         prm.declare_entry("Rest time", "1.0", Double(), "Time at rest before the motion, t0 (s).");
         prm.declare_entry("Ramp time", "1.12", Double(),
                           "Length of the C2 amplitude ramp (s); 0 is the paper's abrupt start.");
+        prm.declare_entry("Type", "sine", dealii::Patterns::Selection("sine|table"),
+                          "sine: x = s A sin(2 pi (t - t0)/T + phase) with the ramp s; table: "
+                          "the tank's pose from Table file.");
+        prm.declare_entry("Phase", "0", Double(),
+                          "Type = sine: phase (rad); without a ramp x holds A sin(phase) until "
+                          "t0 (pi/2: a cosine, starting at rest at its crest).");
+        prm.declare_entry("Table file", "", dealii::Patterns::Anything(),
+                          "Type = table: rows 'time x y z roll pitch yaw' (s, m, rad; README.md, "
+                          "Motion tables), relative to this file's folder; a 2-D slice moves in "
+                          "x, z and pitch only.");
         prm.leave_subsection();
         prm.enter_subsection("Probes");
         prm.declare_entry("P1 height", "0.5", Double(),
@@ -51,13 +68,22 @@ namespace seiche::app
         prm.declare_entry("Inset", "1.5", Double(),
                           "Distance of the pressure probes inside the fluid from their wall, "
                           "in smoothing lengths h (the DBC gap).");
+        prm.declare_entry("Pressure probes", "", named_values_pattern(3, 3),
+                          "More pressure probes, in probes.csv as NAME_Pa after P1 and P2: "
+                          "'NAME: x, y, z; ...', tank-frame points (m; origin at the centre of "
+                          "the inner bottom face; y unused in 2-D), placed as given (put them "
+                          "the DBC gap, Inset h, inside the fluid).");
+        prm.declare_entry("Wave gauges", "", named_values_pattern(1, 2),
+                          "More wave gauges, in elevation.csv as NAME_m: 'NAME: x; ...' or "
+                          "'NAME: x, y; ...' (3-D), the free surface on the vertical line at "
+                          "that tank-frame point.");
         prm.leave_subsection();
         prm.declare_entry("End time", "6.6", Double(), "Simulated time (s).");
         sph_scene::declare_fluid_parameters(prm);
         sph_scene::declare_output_parameters(prm);
       }
 
-      void parse_parameters(dealii::ParameterHandler &prm, const RunContext &) override
+      void parse_parameters(dealii::ParameterHandler &prm, const RunContext &context) override
       {
         prm.enter_subsection("Tank");
         tank.length       = prm.get_double("Length");
@@ -73,6 +99,22 @@ namespace seiche::app
         period    = prm.get_double("Period");
         rest_time = prm.get_double("Rest time");
         ramp_time = prm.get_double("Ramp time");
+        phase     = prm.get_double("Phase");
+        if (prm.get("Type") == "table")
+          {
+            require(!prm.get("Table file").empty(), "Motion/Table file",
+                    "a file for Type = table");
+            table_file = context.resolve(prm.get("Table file"));
+            try
+              {
+                table = std::make_shared<const MotionTable>(table_file);
+              }
+            catch (const std::invalid_argument &e)
+              {
+                throw ParameterError::problem("Motion/Table file",
+                                              std::string("Motion/Table file: ") + e.what());
+              }
+          }
         prm.leave_subsection();
         require(period > 0, "Motion/Period", "a positive period in s");
         require(rest_time >= 0, "Motion/Rest time", "a time ≥ 0 s");
@@ -81,13 +123,47 @@ namespace seiche::app
         p1_height = prm.get_double("P1 height");
         p2_offset = prm.get_double("P2 distance from wall");
         inset     = prm.get_double("Inset");
+        const auto probe_items = get_named_numbers(prm, "Probes/Pressure probes", 3, 3);
+        const auto gauge_items = get_named_numbers(prm, "Probes/Wave gauges", 1, 2);
         prm.leave_subsection();
         end_time = prm.get_double("End time");
         require(end_time > 0, "End time", "a positive time in s");
+        if (table)
+          {
+            require(table->end_time() >= end_time, "Motion/Table file",
+                    "a table reaching End time = " + std::to_string(end_time) + " s (" +
+                      table_file.string() + " ends at " + std::to_string(table->end_time()) +
+                      " s)");
+            const MotionTable::Vector6 m = table->max_abs_value();
+            require(dim == 3 || (m[1] == 0 && m[3] == 0 && m[5] == 0), "Motion/Table file",
+                    "a table moving the 2-D slice in x, z and pitch only (y, roll, yaw 0)");
+            amplitude = std::max(m[0], m[2]);
+          }
+        std::vector<std::string> names = {"P1", "P2"};
+        const auto               check_name = [&](const std::string &name, const std::string &path) {
+          require(std::find(names.begin(), names.end(), name) == names.end(), path,
+                  "a name not used by another probe or gauge ('" + name + "')");
+          names.push_back(name);
+        };
+        for (const auto &[name, v] : probe_items)
+          {
+            check_name(name, "Probes/Pressure probes");
+            probes.push_back({name, Eigen::Vector3d(v[0], dim == 3 ? v[1] : 0., v[2])});
+          }
+        names = {"eta_minus_x", "eta_plus_x"};
+        for (const auto &[name, v] : gauge_items)
+          {
+            check_name(name, "Probes/Wave gauges");
+            gauges.push_back({name, Eigen::Vector3d(v[0], v.size() > 1 && dim == 3 ? v[1] : 0., 0.)});
+          }
 
         const double depth = fill_ratio * tank.height;
-        fluid              = sph_scene::parse_fluid_parameters(
-          prm, depth, sph_scene::sway_fluid_speed(amplitude, period, depth));
+        // A table's fastest translation plus the long-wave celerity, as for the sway.
+        const double expected_speed =
+          table ? table->max_abs_rate().head<3>().norm() +
+                    std::sqrt(physical_constants::gravity * depth) :
+                  sph_scene::sway_fluid_speed(amplitude, period, depth);
+        fluid = sph_scene::parse_fluid_parameters(prm, depth, expected_speed);
         if (dim == 2)
           fluid.breadth = tank.breadth;
         try
@@ -105,6 +181,11 @@ namespace seiche::app
         p2 = Eigen::Vector3d(0.5 * tank.length - p2_offset, 0., tank.height - inset * h);
         tank.require_inside(p1, "probe P1 (Probes/P1 height, Probes/Inset)", dim);
         tank.require_inside(p2, "probe P2 (Probes/P2 distance from wall, Probes/Inset)", dim);
+        for (const NamedPoint &p : probes)
+          tank.require_inside(p.point, "probe " + p.name + " (Probes/Pressure probes)", dim);
+        for (const NamedPoint &g : gauges)
+          tank.require_inside(g.point + Eigen::Vector3d(0., 0., 0.5 * tank.height),
+                              "wave gauge " + g.name + " (Probes/Wave gauges)", dim);
         output = sph_scene::parse_output_parameters(prm);
       }
 
@@ -112,18 +193,37 @@ namespace seiche::app
       {
         const double depth     = fill_ratio * tank.height;
         const auto   particles = sph::generate_tank_particles<dim>(tank, fluid, depth);
-        const sph::PrescribedSway sway(amplitude, period, rest_time, ramp_time);
+        std::function<sph::RigidBodyState(double)> motion;
+        if (table)
+          motion = [m = sph::TabulatedTankMotion(table)](const double t) { return m.state(t); };
+        else
+          motion = [m = sph::PrescribedSway(amplitude, period, rest_time, ramp_time, phase)](
+                     const double t) { return m.state(t); };
 
+        // The fluid starts at rest in the tank at its pose at t = 0 (a phase without a ramp,
+        // or a table's first row, may displace it).
+        const sph::RigidBodyState start = motion(0.);
+        std::vector<Point>        fluid_world;
+        for (const Point &p : particles.fluid_positions)
+          fluid_world.push_back(sph::DynamicBoundaryWall<dim>::world_point(start, p));
         sph::WeaklyCompressibleSPH<dim> sph(fluid);
-        sph.add_fluid(particles.fluid_positions, particles.fluid_densities,
-                      particles.particle_mass);
-        sph::DynamicBoundaryWall<dim> tank_body("tank", particles.wall_positions, sway.state(0.));
+        sph.add_fluid(fluid_world, particles.fluid_densities, particles.particle_mass);
+        sph::DynamicBoundaryWall<dim> tank_body("tank", particles.wall_positions, start);
         tank_body.set_containment(particles.inner_box);
-        tank_body.set_prescribed_motion([sway](const double t) { return sway.state(t); });
+        tank_body.set_prescribed_motion(motion);
         sph.add_wall_body(std::move(tank_body), particles.wall_densities,
                           particles.particle_mass);
         Point margin = Point::Constant(0.1 * tank.length);
         margin[0] += std::abs(amplitude);
+        if (table)
+          {
+            // Every translation, and a rotation's sweep of the tank's half-diagonal.
+            const MotionTable::Vector6 m = table->max_abs_value();
+            const double reach = std::min(1., m.tail<3>().maxCoeff()) *
+                                 std::hypot(0.5 * tank.length, tank.height);
+            for (int d = 0; d < dim; ++d)
+              margin[d] += (d == 0 ? 0. : (dim == 2 ? m[2] : m[d])) + reach;
+          }
         sph.set_domain(particles.inner_box.min() - margin, particles.inner_box.max() + margin);
         sph.initialize(0.);
 
@@ -133,18 +233,37 @@ namespace seiche::app
         left[0]                             = -0.5 * tank.length + inset * h;
         right[0]                            = 0.5 * tank.length - inset * h;
         const sph::ElevationProbe<dim> eta_left(left, tank.height), eta_right(right, tank.height);
+        std::vector<sph::PressureProbe<dim>>  more_probes;
+        std::vector<sph::ElevationProbe<dim>> more_gauges;
+        std::vector<std::string> probe_columns = {"time_s", "P1_Pa", "P2_Pa"},
+                                 gauge_columns = {"time_s", "eta_minus_x_m", "eta_plus_x_m"};
+        for (const NamedPoint &p : probes)
+          {
+            more_probes.emplace_back(sph::from_3d<dim>(p.point));
+            probe_columns.push_back(p.name + "_Pa");
+          }
+        for (const NamedPoint &g : gauges)
+          {
+            more_gauges.emplace_back(sph::from_3d<dim>(g.point), tank.height);
+            gauge_columns.push_back(g.name + "_m");
+          }
+        std::vector<double> probe_peaks(probes.size(), 0.);
 
-        io::CsvWriter probes_csv(context.output_directory / "probes.csv",
-                                 {"time_s", "P1_Pa", "P2_Pa"});
+        io::CsvWriter probes_csv(context.output_directory / "probes.csv", probe_columns);
         io::CsvWriter force_csv(context.output_directory / "tank_force.csv",
                                 {"time_s", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"});
-        io::CsvWriter elevation_csv(context.output_directory / "elevation.csv",
-                                    {"time_s", "eta_minus_x_m", "eta_plus_x_m"});
+        io::CsvWriter elevation_csv(context.output_directory / "elevation.csv", gauge_columns);
         double p1_peak = 0, p2_peak = 0, fx_peak = 0;
         const auto loop = sph_scene::run_time_loop<dim>(
           sph, end_time, output, context, "sloshing", [&](const double t) {
             const double a = probe1.measure(sph), b = probe2.measure(sph);
-            probes_csv.add_row({t, a, b});
+            std::vector<double> row = {t, a, b};
+            for (std::size_t k = 0; k < more_probes.size(); ++k)
+              {
+                row.push_back(more_probes[k].measure(sph));
+                probe_peaks[k] = std::max(probe_peaks[k], row.back());
+              }
+            probes_csv.add_row(row);
             // Eq. 15 over the probe interval (the instantaneous wrench at t = 0).
             const sph::Wrench w = sph.body(0).window().window_length() > 0 ?
                                     sph.averaged_wrench(0) :
@@ -152,7 +271,10 @@ namespace seiche::app
             sph.reset_wrench_average(0);
             force_csv.add_row({t, w.force[0], w.force[1], w.force[2], w.moment[0], w.moment[1],
                                w.moment[2]});
-            elevation_csv.add_row({t, eta_left.measure(sph), eta_right.measure(sph)});
+            std::vector<double> eta = {t, eta_left.measure(sph), eta_right.measure(sph)};
+            for (const auto &gauge : more_gauges)
+              eta.push_back(gauge.measure(sph));
+            elevation_csv.add_row(eta);
             p1_peak = std::max(p1_peak, a);
             p2_peak = std::max(p2_peak, b);
             if (t >= rest_time)
@@ -175,13 +297,27 @@ namespace seiche::app
         summary["P1_peak_Pa"]          = p1_peak;
         summary["P2_peak_Pa"]          = p2_peak;
         summary["Fx_peak_abs_N"]       = fx_peak;
+        summary["motion_type"]         = table ? "table" : "sine";
+        summary["motion_phase_rad"]    = table ? 0. : phase;
+        summary["motion_table_file"]   = table ? table_file.string() : "";
+        nlohmann::json probe_list = nlohmann::json::array(), gauge_list = nlohmann::json::array();
+        for (std::size_t k = 0; k < probes.size(); ++k)
+          probe_list.push_back({{"name", probes[k].name},
+                                {"position_m", {probes[k].point[0], probes[k].point[1], probes[k].point[2]}},
+                                {"peak_Pa", probe_peaks[k]}});
+        for (const NamedPoint &g : gauges)
+          gauge_list.push_back({{"name", g.name}, {"position_m", {g.point[0], g.point[1], 0.}}});
+        summary["pressure_probes"] = probe_list;
+        summary["wave_gauges"]     = gauge_list;
         io::write_json(context.output_directory / "summary.json", summary);
         sph_scene::write_report(
           context, "SPH sloshing under a prescribed sway (" + std::to_string(dim) + "-D)",
           "Tank " + std::to_string(tank.length) + " x " + std::to_string(tank.breadth) + " x " +
             std::to_string(tank.height) + " m, depth " + std::to_string(depth) +
-            " m, sway A = " + std::to_string(amplitude) + " m, T = " + std::to_string(period) +
-            " s from t0 = " + std::to_string(rest_time) +
+            (table ? " m, moved by the table " + table_file.string() :
+                     " m, sway A = " + std::to_string(amplitude) + " m, T = " + std::to_string(period) +
+                       " s, phase " + std::to_string(phase) + " rad from t0 = " +
+                       std::to_string(rest_time)) +
             " s. probes.csv: P1, P2; tank_force.csv: fluid on tank (eq. 15 averages over each "
             "probe interval); elevation.csv: free surface near both end walls.",
           summary);
@@ -191,9 +327,18 @@ namespace seiche::app
       }
 
     private:
+      struct NamedPoint
+      {
+        std::string     name;
+        Eigen::Vector3d point; ///< tank frame (x, y, z); a gauge's z is unused
+      };
       sph::RectangularTank      tank;
       double                    fill_ratio = 0, amplitude = 0, period = 0, rest_time = 0,
-                             ramp_time = 0, p1_height = 0, p2_offset = 0, inset = 0, end_time = 0;
+                             ramp_time = 0, phase = 0, p1_height = 0, p2_offset = 0, inset = 0,
+                             end_time = 0;
+      std::shared_ptr<const MotionTable> table;
+      std::filesystem::path              table_file;
+      std::vector<NamedPoint>            probes, gauges;
       Eigen::Vector3d           p1, p2;
       sph::FluidParameters      fluid;
       sph_scene::OutputSettings output;
