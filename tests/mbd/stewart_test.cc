@@ -140,6 +140,34 @@ TEST(PlatformMotion, TableIsInterpolatedAndCheckedWhenRead)
   EXPECT_THROW(TabulatedMotion{path}, std::invalid_argument);
 }
 
+// Velocity and acceleration of the table's interpolation are continuous at the rows and at the
+// held ends (one-sided differences agree), for a table that does not start at rest.
+TEST(PlatformMotion, TableInterpolationIsC2)
+{
+  std::vector<double>                 t;
+  std::vector<seiche::MotionTable::Vector6> v;
+  for (int i = 0; i <= 12; ++i)
+    {
+      t.push_back(0.1 * i + 0.01 * (i % 3));
+      seiche::MotionTable::Vector6 p = seiche::MotionTable::Vector6::Zero();
+      p[0]                           = std::sin(3. * t.back());
+      p[4]                           = 0.1 * std::cos(2. * t.back());
+      v.push_back(p);
+    }
+  const seiche::MotionTable table(t, v);
+  seiche::MotionTable::Vector6 p0, v0, a0, p1, v1, a1;
+  for (const double knot : {t.front(), t[3], t[7], t.back()})
+    {
+      table.evaluate(knot - 1e-9, p0, v0, a0);
+      table.evaluate(knot + 1e-9, p1, v1, a1);
+      EXPECT_LT((p1 - p0).cwiseAbs().maxCoeff(), 1e-7) << knot;
+      EXPECT_LT((v1 - v0).cwiseAbs().maxCoeff(), 1e-6) << knot;
+      EXPECT_LT((a1 - a0).cwiseAbs().maxCoeff(), 1e-3) << knot; // jerk × 2e-9; a step is O(1)
+    }
+  table.evaluate(t[5], p0, v0, a0);
+  EXPECT_NEAR(p0[0], std::sin(3. * t[5]), 1e-12); // through the rows
+}
+
 TEST(PlatformMotion, SineWithPhaseWithoutRampStartsAtItsValue)
 {
   // x = A sin(ω(t − t₀) + π/2) without the ramp: a cosine, held at its crest A until t₀.

@@ -103,6 +103,68 @@ TEST_F(SphScenes, SloshingWritesTheContractedFiles)
   EXPECT_TRUE(fs::exists(dir / "report.md"));
 }
 
+// The sloshing scene moved by a motion table (README.md, Motion tables) with more probes and
+// gauges: their columns follow P1, P2 and the end-wall gauges; a table with a missing column,
+// unsorted times, a NaN, a jump or too few rows is refused by name, file and line.
+TEST_F(SphScenes, SloshingTableProbesAndGauges)
+{
+  const fs::path table = fs::absolute("sph_scene_runs/sway_table.csv");
+  fs::create_directories(table.parent_path());
+  {
+    std::ofstream out(table);
+    out << "time x y z roll pitch yaw\n";
+    for (int i = 0; i <= 10; ++i)
+      out << 0.01 * i << ' ' << 0.001 * i * i << " 0 0 0 0 0\n";
+  }
+  const fs::path dir = fs::path("sph_scene_runs") / "sloshing_table";
+  const Result   r   = run_seiche("set Scene = sph sloshing prescribed 2d\nset End time = 0.03\n"
+                                  "subsection Motion\n set Type = table\n set Table file = " +
+                                    table.string() +
+                                    "\nend\n"
+                                    "subsection Probes\n set Pressure probes = bottom: 0, 0, 0.03\n"
+                                    " set Wave gauges = middle: 0; quarter: 0.2\nend\n"
+                                    "subsection Fluid\n set Particle spacing = 0.02\nend\n"
+                                    "subsection Output\n set Particle output interval = 0\nend\n",
+                                  dir);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(first_line(dir / "probes.csv"), "time_s,P1_Pa,P2_Pa,bottom_Pa");
+  EXPECT_EQ(first_line(dir / "elevation.csv"),
+            "time_s,eta_minus_x_m,eta_plus_x_m,middle_m,quarter_m");
+  const auto summary = seiche::io::read_json(dir / "summary.json");
+  EXPECT_EQ(summary["motion_type"], "table");
+  // Near the bottom the pressure is about hydrostatic, ρ g (d − z), d = 0.40125 m.
+  const auto probes = seiche::io::read_csv(dir / "probes.csv");
+  EXPECT_NEAR(probes.rows.front()[probes.column("bottom_Pa")],
+              1000. * seiche::physical_constants::gravity * (0.40125 - 0.03), 400.);
+  // The gauge in the middle sees the free surface near the fill depth.
+  const auto eta = seiche::io::read_csv(dir / "elevation.csv");
+  EXPECT_NEAR(eta.rows.front()[eta.column("middle_m")], 0.40125, 0.03);
+
+  const std::pair<std::string, std::string> bad[] = {
+    {"0 0 0 0 0 0\n0.1 0 0 0 0 0 0\n0.2 0 0 0 0 0 0\n", "line 1: expected 7 numbers"},
+    {"0 0 0 0 0 0 0\n0.2 0 0 0 0 0 0\n0.1 0 0 0 0 0 0\n", "line 3: times must increase"},
+    {"0 0 0 0 0 0 0\n0.1 nan 0 0 0 0 0\n0.2 0 0 0 0 0 0\n", "column 'x' is 'nan'"},
+    {"0 0 0 0 0 0 0\n0.1 0 0 0 0 0 0\n0.1 0.01 0 0 0 0 0\n", "a jump"},
+    {"0 0 0 0 0 0 0\n0.1 0 0 0 0 0 0\n", "too short"},
+    {"0 0 0 0 0 0 0\n0.01 0 0 0 0 0 0\n0.02 0 0 0 0 0 0\n", "a table reaching End time"},
+  };
+  int k = 0;
+  for (const auto &[rows, message] : bad)
+    {
+      const fs::path file = fs::absolute("sph_scene_runs/bad_table_" + std::to_string(k) + ".csv");
+      std::ofstream(file) << rows;
+      const fs::path bad_dir = fs::path("sph_scene_runs") / ("bad_table_" + std::to_string(k++));
+      const Result   rb      = run_seiche("set Scene = sph sloshing prescribed 2d\nset End time = 0.03\n"
+                                          "subsection Motion\n set Type = table\n set Table file = " +
+                                            file.string() + "\nend\n",
+                                          bad_dir);
+      EXPECT_NE(rb.status, 0) << rows;
+      EXPECT_NE(rb.output.find(message), std::string::npos) << rb.output;
+      EXPECT_NE(rb.output.find("Motion/Table file"), std::string::npos) << rb.output;
+      EXPECT_FALSE(fs::exists(bad_dir / "summary.json")) << rows;
+    }
+}
+
 TEST_F(SphScenes, DamBreakAnd3DSloshingRun)
 {
   const fs::path dam = fs::path("sph_scene_runs") / "dam_break";
