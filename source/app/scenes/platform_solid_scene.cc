@@ -49,7 +49,8 @@ namespace seiche::app
                         "';', dof one of x y z (m) roll pitch yaw (rad), phase in rad.");
       prm.declare_entry("Table file", "", Anything(),
                         "Type = table: rows 'time x y z roll pitch yaw' (s, m, rad), relative "
-                        "to this file's folder; interpolated linearly.");
+                        "to this file's folder; interpolated with continuous velocity and "
+                        "acceleration (README.md, Motion tables).");
       prm.leave_subsection();
 
       platform_scene::declare_platform_parameters(prm);
@@ -81,7 +82,15 @@ namespace seiche::app
       if (type == "table")
         {
           require(!prm.get("Table file").empty(), "Motion/Table file", "a file for Type = table");
-          return std::make_shared<mbd::TabulatedMotion>(context.resolve(prm.get("Table file")));
+          try
+            {
+              return std::make_shared<mbd::TabulatedMotion>(context.resolve(prm.get("Table file")));
+            }
+          catch (const std::invalid_argument &e)
+            {
+              throw ParameterError::problem("Motion/Table file",
+                                            std::string("Motion/Table file: ") + e.what());
+            }
         }
       std::vector<mbd::HarmonicMotion::Term> terms;
       if (type == "sway")
