@@ -8,18 +8,26 @@
 // of the three finest degree-2 peaks when they converge monotonically, else the finest
 // degree-2 peak.
 //
-// A rigid coupling costs one CG solve per rigid mode (6), once per model
-// (ElasticityProblem::compute_unit_motions); the load case itself, loaded only through the
-// coupling, needs none. "solve" holds them all, "solves" counts them.
+// The rigid coupling is master–slave by default (one solve per load case); `--coupling
+// unit-motions` selects the former superposition of unit rigid motions (one CG solve per rigid
+// mode, 6, and one for the load case). `--solver cholesky` factorises the condensed system
+// with CHOLMOD instead of AMG-CG; "factorisation" is then its time and "solve" the
+// back-substitution. `--threshold`, `--smoother`, `--sweeps` set ML's aggregation threshold,
+// smoother type and sweeps. The peak resident memory of the process so far (getrusage) is
+// printed per run.
 //
 //   seiche_fe_benchmark [--geo FILE] [--geometry NAME=VALUE,...] [--size-parameter NAME]
 //                       [--degrees 1,2]
 //                       [--sizes h1,h2,... | --sizes-p1 ... --sizes-p2 ...]
 //                       [--clamp GROUP] [--load GROUP] [--force Fx,Fy,Fz]
 //                       [--zone DISTANCE] [--csv FILE]
+//                       [--solver cg|cholesky] [--coupling master-slave|unit-motions]
+//                       [--threshold T] [--smoother NAME] [--sweeps N]
 #include <seiche/fe/elasticity_problem.h>
 
 #include <deal.II/base/mpi.h>
+
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -62,7 +70,15 @@ namespace
     /// Stresses closer than this to the clamp or the coupling are the load introduction's.
     double                zone = 0.002;
     std::filesystem::path csv  = "fe_benchmark.csv";
+    ElasticityProblem<3>::Settings solver;
   };
+
+  double peak_rss_bytes()
+  {
+    struct rusage usage;
+    getrusage(RUSAGE_SELF, &usage);
+    return 1024.0 * usage.ru_maxrss; // kB on Linux
+  }
 
   Options parse(int argc, char **argv)
   {
@@ -113,6 +129,25 @@ namespace
           o.zone = std::stod(value);
         else if (arg == "--csv")
           o.csv = value;
+        else if (arg == "--solver")
+          {
+            if (value != "cg" && value != "cholesky")
+              throw std::invalid_argument("--solver takes cg or cholesky");
+            o.solver.solver = value == "cg" ? LinearSolver::amg_cg : LinearSolver::cholesky;
+          }
+        else if (arg == "--coupling")
+          {
+            if (value != "master-slave" && value != "unit-motions")
+              throw std::invalid_argument("--coupling takes master-slave or unit-motions");
+            o.solver.rigid_coupling = value == "master-slave" ? RigidCouplingMethod::master_slave :
+                                                                RigidCouplingMethod::unit_motions;
+          }
+        else if (arg == "--threshold")
+          o.solver.aggregation_threshold = std::stod(value);
+        else if (arg == "--smoother")
+          o.solver.smoother_type = value;
+        else if (arg == "--sweeps")
+          o.solver.smoother_sweeps = std::stoi(value);
         else
           throw std::invalid_argument("unknown option '" + arg + "'");
       }
@@ -126,6 +161,7 @@ namespace
     unsigned int n_cells;
     std::size_t  n_dofs;
     double       mesh_s, setup_s, assembly_s, preconditioner_s, solve_s, total_s;
+    double       factorisation_s, peak_rss;
     unsigned int cg_iterations, cg_solves;
     double       peak_body, peak_zone, force_balance;
     Vector3      peak_location;
@@ -147,7 +183,7 @@ namespace
     r.n_cells = triangulation.n_active_cells();
     r.mesh_s  = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    ElasticityProblem<3>::Settings settings;
+    ElasticityProblem<3>::Settings settings = o.solver;
     settings.degree                     = degree;
     settings.load_introduction_distance = o.zone;
     ElasticityProblem<3> problem(triangulation, groups, IsotropicElasticMaterial(), settings);
@@ -159,11 +195,11 @@ namespace
     const StaticSolution solution = problem.solve(rated);
 
     const auto times = problem.get_timer().get_summary_data(dealii::TimerOutput::total_wall_time);
-    r.cg_solves      = static_cast<unsigned>(
-      problem.get_timer().get_summary_data(dealii::TimerOutput::n_calls)["CG solve"]);
+    auto calls       = problem.get_timer().get_summary_data(dealii::TimerOutput::n_calls);
+    r.cg_solves      = static_cast<unsigned>(calls["CG solve"] + calls["Cholesky solve"]);
 
-    // CG iterations: the most any solve took (the unit motions of the coupling; the load
-    // case, loaded only through it, needs none).
+    // CG iterations: the most any solve took (with unit motions, those of the coupling; the
+    // load case, loaded only through it, then needs none).
     for (const unsigned n : problem.get_solve_iterations())
       r.cg_iterations = std::max(r.cg_iterations, n);
     auto seconds = [&times](const std::string &section) {
@@ -174,7 +210,8 @@ namespace
     r.setup_s          = seconds("setup");
     r.assembly_s       = seconds("assembly");
     r.preconditioner_s = seconds("preconditioner setup");
-    r.solve_s          = seconds("CG solve");
+    r.solve_s          = seconds("CG solve") + seconds("Cholesky solve");
+    r.factorisation_s  = seconds("Cholesky factorisation");
     r.total_s          = 0;
     for (const auto &[section, s] : times)
       r.total_s += s;
@@ -183,6 +220,7 @@ namespace
     r.peak_location = solution.peak_body.location;
     // The clamp's reaction must balance the applied force.
     r.force_balance = solution.equilibrium_error;
+    r.peak_rss      = peak_rss_bytes();
     return r;
   }
 } // namespace
@@ -203,8 +241,10 @@ int main(int argc, char **argv)
           {
             runs.push_back(run(o, static_cast<unsigned>(degree), size));
             const Run &r = runs.back();
-            std::printf("degree %u, h = %g: %zu DoFs, %u CG iterations, %.2f s, peak %.2f MPa\n",
-                        r.degree, r.size, r.n_dofs, r.cg_iterations, r.total_s, r.peak_body / 1e6);
+            std::printf("degree %u, h = %g: %zu DoFs, %u CG iterations, %.2f s, peak %.2f MPa, "
+                        "peak resident memory %.2f GB\n",
+                        r.degree, r.size, r.n_dofs, r.cg_iterations, r.total_s, r.peak_body / 1e6,
+                        r.peak_rss / 1e9);
             std::fflush(stdout);
           }
 
@@ -239,10 +279,11 @@ int main(int argc, char **argv)
       std::ofstream csv(o.csv);
       csv << "degree,mesh_size_m,cells,dofs,mesh_s,setup_s,assembly_s,preconditioner_s,solve_s,"
              "total_fe_s,cg_solves,cg_iterations,peak_von_mises_body_Pa,peak_x_m,peak_y_m,"
-             "peak_z_m,peak_von_mises_load_introduction_Pa,peak_error_rel,reaction_imbalance_rel\n";
+             "peak_z_m,peak_von_mises_load_introduction_Pa,peak_error_rel,reaction_imbalance_rel,"
+             "factorisation_s,peak_rss_bytes\n";
       std::printf("\nreference peak: %.3f MPa, %s\n", reference / 1e6, reference_kind.c_str());
       std::printf("%3s %9s %8s %9s %7s %7s %8s %8s %8s %8s %6s %5s %11s %9s  %s\n", "p", "h [m]",
-                  "cells", "DoFs", "mesh", "setup", "assembly", "precond", "solve", "total",
+                  "cells", "DoFs", "mesh", "setup", "assembly", "prec/fac", "solve", "total",
                   "solves", "CG", "peak [MPa]", "error", "peak at (x, y, z) [mm]");
       for (const Run &r : runs)
         {
@@ -250,14 +291,15 @@ int main(int argc, char **argv)
           std::printf("%3u %9.5f %8u %9zu %7.2f %7.2f %8.2f %8.2f %8.2f %8.2f %6u %5u %11.3f %8.2f%%"
                       "  (%.1f, %.1f, %.1f)\n",
                       r.degree, r.size, r.n_cells, r.n_dofs, r.mesh_s, r.setup_s, r.assembly_s,
-                      r.preconditioner_s, r.solve_s, r.total_s, r.cg_solves, r.cg_iterations,
+                      r.preconditioner_s + r.factorisation_s, r.solve_s, r.total_s, r.cg_solves, r.cg_iterations,
                       r.peak_body / 1e6, 100 * error, 1e3 * r.peak_location[0],
                       1e3 * r.peak_location[1], 1e3 * r.peak_location[2]);
           csv << r.degree << ',' << r.size << ',' << r.n_cells << ',' << r.n_dofs << ',' << r.mesh_s
               << ',' << r.setup_s << ',' << r.assembly_s << ',' << r.preconditioner_s << ','
               << r.solve_s << ',' << r.total_s << ',' << r.cg_solves << ',' << r.cg_iterations
               << ',' << r.peak_body << ',' << r.peak_location[0] << ',' << r.peak_location[1]
-              << ',' << r.peak_location[2] << ',' << r.peak_zone << ',' << error << ',' << r.force_balance << '\n';
+              << ',' << r.peak_location[2] << ',' << r.peak_zone << ',' << error << ',' << r.force_balance << ','
+              << r.factorisation_s << ',' << r.peak_rss << '\n';
         }
       double worst_balance = 0;
       for (const Run &r : runs)

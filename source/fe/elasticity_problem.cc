@@ -1,4 +1,5 @@
 #include <seiche/fe/elasticity_problem.h>
+#include <seiche/fe/sparse_cholesky.h>
 #include <seiche/fe/von_mises.h>
 #include <seiche/io/atomic_file.h>
 
@@ -152,6 +153,9 @@ namespace seiche::fe
     if (settings.degree < 1 || settings.degree > 3)
       throw std::invalid_argument("finite element degree must be 1, 2 or 3 (got " +
                                   std::to_string(settings.degree) + ")");
+    if (!(settings.aggregation_threshold >= 0) || settings.smoother_sweeps == 0)
+      throw std::invalid_argument("AMG: the aggregation threshold must be non-negative and the "
+                                  "smoother sweeps at least 1");
     if (!simplex && !triangulation.all_reference_cells_are_hyper_cube())
       throw std::invalid_argument("mixed meshes (simplices and hexahedra) are not supported");
     if (simplex)
@@ -175,6 +179,14 @@ namespace seiche::fe
   ElasticityProblem<dim>::~ElasticityProblem()
   {
     dof_handler.clear();
+  }
+
+  template <int dim>
+  unsigned int ElasticityProblem<dim>::masters_per_coupling() const
+  {
+    // ML aggregates nodal blocks of dim consecutive rows: 2-D couplings (3 rigid modes) get
+    // a fourth, constrained master so that the masters form whole blocks.
+    return dim == 3 ? 6 : 4;
   }
 
   template <int dim>
@@ -288,15 +300,54 @@ namespace seiche::fe
       }
     for (auto &[name, set] : dofs_of_surface)
       set.set_size(dof_handler.n_dofs());
-    for (const auto &surface : rigid_surfaces)
+    dof_component.assign(dof_handler.n_dofs(), 0);
+    {
+      std::vector<types::global_dof_index> idx(fe->n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          cell->get_dof_indices(idx);
+          for (unsigned i = 0; i < idx.size(); ++i)
+            dof_component[idx[i]] = fe->system_to_component_index(i).first;
+        }
+    }
+    // Rigid couplings. Master–slave: coupling s owns the masters n_dofs + s m + (t_x, t_y[,
+    // t_z], θ...) and every DoF of its surface follows them, u_i = t_c + (θ × (x_i − c))_c,
+    // the RBE2 kinematics. Unit motions: the surface is held (homogeneous lines) and moved
+    // by the superposed unit motions.
+    const bool master_slave = settings.rigid_coupling == RigidCouplingMethod::master_slave;
+    n_masters = master_slave ? masters_per_coupling() * rigid_surfaces.size() : 0;
+    for (unsigned s = 0; s < rigid_surfaces.size(); ++s)
       {
-        const IndexSet dofs =
+        const std::string &surface = rigid_surfaces[s];
+        const IndexSet     dofs =
           DoFTools::extract_boundary_dofs(dof_handler, ComponentMask(), {boundary_id(surface)});
-        dofs_of_surface[surface] = dofs;
+        dofs_of_surface[surface]        = dofs;
+        const Vector3 c                 = surface_centroid(surface);
+        rigid_reference_points[surface] = c;
+        const types::global_dof_index m0 = dof_handler.n_dofs() + s * masters_per_coupling();
         for (const auto i : dofs)
           if (!constraints.is_constrained(i))
-            constraints.add_line(i);
-        rigid_reference_points[surface] = surface_centroid(surface);
+            {
+              constraints.add_line(i);
+              if (!master_slave)
+                continue;
+              const unsigned comp = dof_component[i];
+              Vector3        r    = to_vector3<dim>(support_points[i]);
+              for (unsigned d = 0; d < 3; ++d)
+                r[d] -= c[d];
+              constraints.add_entry(i, m0 + comp, 1.0);
+              // Rotation θ_k about axis k moves x by (e_k × r); in 2-D only about z.
+              for (unsigned k = (dim == 3 ? 0 : 2); k < 3; ++k)
+                {
+                  Vector3 axis{{0, 0, 0}};
+                  axis[k]         = 1.0;
+                  const double v = cross(axis, r)[comp];
+                  if (v != 0)
+                    constraints.add_entry(i, m0 + (dim == 3 ? 3 + k : 2), v);
+                }
+            }
+        if (master_slave && dim == 2)
+          constraints.add_line(m0 + 3);
         add_box(surface);
       }
     constraints.close();
@@ -304,12 +355,30 @@ namespace seiche::fe
       throw std::invalid_argument("the model has no support and no rigid coupling: it is free "
                                   "to move and a static solution does not exist");
 
-    DynamicSparsityPattern dsp(dof_handler.n_dofs());
-    DoFTools::make_sparsity_pattern(dof_handler, dsp);
-    SparsityPattern pattern;
-    pattern.copy_from(dsp);
-    stiffness_matrix.reinit(pattern);
-    condensed_matrix.reinit(pattern);
+    {
+      DynamicSparsityPattern dsp(dof_handler.n_dofs());
+      DoFTools::make_sparsity_pattern(dof_handler, dsp);
+      SparsityPattern pattern;
+      pattern.copy_from(dsp);
+      stiffness_matrix.reinit(pattern);
+    }
+    {
+      // The condensed pattern on the masters too: what distribute_local_to_global() writes.
+      const types::global_dof_index n_system = dof_handler.n_dofs() + n_masters;
+      DynamicSparsityPattern                dsp(n_system);
+      std::vector<types::global_dof_index>  idx(fe->n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          cell->get_dof_indices(idx);
+          constraints.add_entries_local_to_global(idx, dsp, false);
+        }
+      for (types::global_dof_index m = dof_handler.n_dofs(); m < n_system; ++m)
+        dsp.add(m, m);
+      SparsityPattern pattern;
+      pattern.copy_from(dsp);
+      condensed_matrix.reinit(pattern);
+    }
+    cholesky.reset();
     unit_motions = UnitMotions();
   }
 
@@ -387,9 +456,16 @@ namespace seiche::fe
                       Scratch(*mapping, *fe, *quadrature), Copy());
       stiffness_matrix.compress(VectorOperation::add);
       condensed_matrix.compress(VectorOperation::add);
+      // Constrained masters (2-D padding) appear in no cell: a unit-scaled diagonal keeps the
+      // condensed matrix regular.
+      for (types::global_dof_index m = dof_handler.n_dofs(); m < condensed_matrix.m(); ++m)
+        if (constraints.is_constrained(m))
+          condensed_matrix.set(m, m, stiffness_matrix.diag_element(0));
+      condensed_matrix.compress(VectorOperation::insert);
     }
 
     preconditioner_ready = false;
+    cholesky.reset();
   }
 
   template <int dim>
@@ -398,41 +474,56 @@ namespace seiche::fe
     TimerOutput::Scope t(timer, "preconditioner setup");
     // Near-null space for smoothed aggregation: the rigid-body modes evaluated at the support
     // points (ML's "pre-computed" null space).
+    // The masters of a rigid coupling take the rigid motion of their reference point c:
+    // translation e_k is t = e_k, rotation e_k × x is t = e_k × c with θ = e_k.
     const unsigned n_modes = n_rigid_modes(dim);
     const auto     n_dofs  = dof_handler.n_dofs();
-    null_space.assign(n_modes * n_dofs, 0.0);
-    std::vector<unsigned char> component(n_dofs);
-    {
-      std::vector<types::global_dof_index> idx(fe->n_dofs_per_cell());
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        {
-          cell->get_dof_indices(idx);
-          for (unsigned i = 0; i < idx.size(); ++i)
-            component[idx[i]] = fe->system_to_component_index(i).first;
-        }
-    }
+    const auto     n_rows  = condensed_matrix.m();
+    null_space.assign(n_modes * n_rows, 0.0);
+    TrilinosWrappers::PreconditionAMG::AdditionalData amg;
+    amg.constant_modes.assign(dim, std::vector<bool>(n_rows, false));
     for (types::global_dof_index i = 0; i < n_dofs; ++i)
       {
-        const unsigned    c = component[i];
+        const unsigned    c = dof_component[i];
         const Point<dim> &x = support_points[i];
-        null_space[c * n_dofs + i] = 1.0;
+        null_space[c * n_rows + i] = 1.0;
+        amg.constant_modes[c][i]   = true;
         if constexpr (dim == 2)
-          null_space[2 * n_dofs + i] = (c == 0 ? -x[1] : x[0]);
+          null_space[2 * n_rows + i] = (c == 0 ? -x[1] : x[0]);
         else
           {
             // Rotations about x, y, z: u = e_k × x.
-            null_space[3 * n_dofs + i] = (c == 1 ? -x[2] : (c == 2 ? x[1] : 0.0));
-            null_space[4 * n_dofs + i] = (c == 0 ? x[2] : (c == 2 ? -x[0] : 0.0));
-            null_space[5 * n_dofs + i] = (c == 0 ? -x[1] : (c == 1 ? x[0] : 0.0));
+            null_space[3 * n_rows + i] = (c == 1 ? -x[2] : (c == 2 ? x[1] : 0.0));
+            null_space[4 * n_rows + i] = (c == 0 ? x[2] : (c == 2 ? -x[0] : 0.0));
+            null_space[5 * n_rows + i] = (c == 0 ? -x[1] : (c == 1 ? x[0] : 0.0));
+          }
+      }
+    for (unsigned s = 0; s < n_masters / masters_per_coupling(); ++s)
+      {
+        const auto     m0 = n_dofs + s * masters_per_coupling();
+        const Vector3 &c  = rigid_reference_points[rigid_surfaces[s]];
+        for (unsigned k = 0; k < dim; ++k)
+          {
+            null_space[k * n_rows + m0 + k] = 1.0;
+            amg.constant_modes[k][m0 + k]   = true;
+          }
+        for (unsigned k = (dim == 3 ? 0 : 2); k < 3; ++k)
+          {
+            const unsigned mode = dim == 3 ? 3 + k : 2;
+            Vector3        axis{{0, 0, 0}};
+            axis[k]             = 1.0;
+            const Vector3 t     = cross(axis, c);
+            for (unsigned d = 0; d < dim; ++d)
+              null_space[mode * n_rows + m0 + d] = t[d];
+            null_space[mode * n_rows + m0 + (dim == 3 ? 3 + k : 2)] = 1.0;
           }
       }
 
-    TrilinosWrappers::PreconditionAMG::AdditionalData amg;
     amg.elliptic              = true;
     amg.higher_order_elements = settings.degree > 1;
-    amg.aggregation_threshold = 1e-2;
-    amg.smoother_sweeps       = 2;
-    DoFTools::extract_constant_modes(dof_handler, ComponentMask(), amg.constant_modes);
+    amg.aggregation_threshold = settings.aggregation_threshold;
+    amg.smoother_sweeps       = settings.smoother_sweeps;
+    amg.smoother_type         = settings.smoother_type.c_str();
     Teuchos::ParameterList              ml;
     std::unique_ptr<Epetra_MultiVector> constant_modes;
     amg.set_parameters(ml, constant_modes, condensed_matrix);
@@ -709,50 +800,98 @@ namespace seiche::fe
   template <int dim>
   unsigned int ElasticityProblem<dim>::solve_linear_system(const TrilinosVector &f,
                                                            const TrilinosVector &dirichlet,
-                                                           TrilinosVector       &u)
+                                                           TrilinosVector       &u,
+                                                           const Vector<double> &master_load,
+                                                           Vector<double>       *masters)
   {
-    // u = x + u_g with u_g the prescribed values on the constrained DoFs; the free part
-    // solves K_ff x_f = f_f − K_fc u_g (condensed matrix, constrained rows trivial).
-    TrilinosVector u_g = make_vector(dof_handler.n_dofs());
+    // u = C x + u_g with u_g the prescribed values on the held DoFs (homogeneous lines) and C
+    // the constraints' map from the free DoFs and masters; x solves the condensed system
+    // Cᵀ K C x = Cᵀ (f − K u_g) + w, w the wrench on the masters.
+    const types::global_dof_index n_dofs = dof_handler.n_dofs();
+    TrilinosVector                u_g    = make_vector(n_dofs);
     for (const auto &line : constraints.get_lines())
-      u_g(line.index) = dirichlet(line.index);
+      if (line.index < n_dofs && line.entries.empty())
+        u_g(line.index) = dirichlet(line.index);
     u_g.compress(VectorOperation::insert);
 
-    TrilinosVector rhs = make_vector(dof_handler.n_dofs());
-    stiffness_matrix.vmult(rhs, u_g);
-    rhs.sadd(-1.0, 1.0, f);
-    for (const auto &line : constraints.get_lines())
-      rhs(line.index) = 0;
-    rhs.compress(VectorOperation::insert);
+    TrilinosVector b = make_vector(n_dofs);
+    stiffness_matrix.vmult(b, u_g);
+    b.sadd(-1.0, 1.0, f);
 
-    TrilinosVector x = make_vector(dof_handler.n_dofs());
-    const double   rhs_norm = rhs.l2_norm();
-    unsigned int   iterations = 0;
-    if (rhs_norm > 0)
+    Vector<double> rhs(n_dofs + n_masters);
+    for (types::global_dof_index i = 0; i < n_dofs; ++i)
+      rhs(i) = b(i);
+    if (master_load.size() != 0)
       {
-        if (!preconditioner_ready)
-          setup_preconditioner();
-        TimerOutput::Scope t(timer, "CG solve");
-        SolverControl control(settings.max_iterations, settings.relative_tolerance * rhs_norm);
-        SolverCG<TrilinosVector> cg(control);
-        try
-          {
-            cg.solve(condensed_matrix, x, rhs, preconditioner);
-          }
-        catch (const SolverControl::NoConvergence &e)
-          {
-            throw std::runtime_error(
-              "CG did not converge in " + std::to_string(e.last_step) +
-              " iterations (residual " + std::to_string(e.last_residual) +
-              "): the supports may leave a rigid-body motion free");
-          }
-        iterations = control.last_step();
+        AssertDimension(master_load.size(), n_masters);
+        for (unsigned m = 0; m < n_masters; ++m)
+          rhs(n_dofs + m) += master_load(m);
       }
+    for (const auto &line : constraints.get_lines())
+      {
+        for (const auto &[j, a] : line.entries)
+          rhs(j) += a * rhs(line.index);
+        rhs(line.index) = 0;
+      }
+
+    Vector<double> x(rhs.size());
+    const unsigned iterations = rhs.l2_norm() > 0 ? solve_condensed(rhs, x) : 0;
     solve_iterations.push_back(iterations);
-    constraints.set_zero(x);
-    u = x;
-    u += u_g;
+    constraints.distribute(x);
+    u = u_g;
+    for (types::global_dof_index i = 0; i < n_dofs; ++i)
+      u(i) += x(i);
+    u.compress(VectorOperation::insert);
+    if (masters)
+      {
+        masters->reinit(n_masters);
+        for (unsigned m = 0; m < n_masters; ++m)
+          (*masters)(m) = x(n_dofs + m);
+      }
     return iterations;
+  }
+
+  template <int dim>
+  unsigned int ElasticityProblem<dim>::solve_condensed(const Vector<double> &b, Vector<double> &x)
+  {
+    if (settings.solver == LinearSolver::cholesky)
+      {
+        if (!cholesky)
+          {
+            TimerOutput::Scope t(timer, "Cholesky factorisation");
+            cholesky = std::make_unique<SparseCholesky>(
+              to_eigen(condensed_matrix, true),
+              "the stiffness matrix with its supports and couplings (a rigid-body motion may be "
+              "left free)");
+          }
+        TimerOutput::Scope t(timer, "Cholesky solve");
+        const Eigen::Map<const Eigen::VectorXd> rhs(b.begin(), b.size());
+        Eigen::Map<Eigen::VectorXd>(x.begin(), x.size()) = cholesky->solve(rhs);
+        return 0;
+      }
+
+    if (!preconditioner_ready)
+      setup_preconditioner();
+    TimerOutput::Scope t(timer, "CG solve");
+    TrilinosVector     rhs = make_vector(b.size()), solution = make_vector(b.size());
+    for (types::global_dof_index i = 0; i < b.size(); ++i)
+      rhs(i) = b(i);
+    rhs.compress(VectorOperation::insert);
+    SolverControl            control(settings.max_iterations, settings.relative_tolerance * b.l2_norm());
+    SolverCG<TrilinosVector> cg(control);
+    try
+      {
+        cg.solve(condensed_matrix, solution, rhs, preconditioner);
+      }
+    catch (const SolverControl::NoConvergence &e)
+      {
+        throw std::runtime_error("CG did not converge in " + std::to_string(e.last_step) +
+                                 " iterations (residual " + std::to_string(e.last_residual) +
+                                 "): the supports may leave a rigid-body motion free");
+      }
+    for (types::global_dof_index i = 0; i < b.size(); ++i)
+      x(i) = solution(i);
+    return control.last_step();
   }
 
   template <int dim>
@@ -846,6 +985,13 @@ namespace seiche::fe
   std::pair<StressPeak, StressPeak>
   ElasticityProblem<dim>::stress_peaks(const TrilinosVector &u) const
   {
+    return stress_peaks(u, nullptr);
+  }
+
+  template <int dim>
+  std::pair<StressPeak, StressPeak>
+  ElasticityProblem<dim>::stress_peaks(const TrilinosVector &u, StressPeak *nodal_average) const
+  {
     TimerOutput::Scope t(timer, "stress evaluation");
     const Quadrature<dim> q = vertex_quadrature<dim>(triangulation.begin_active()->reference_cell());
     FEValues<dim> fv(*mapping, *fe, q, update_gradients | update_quadrature_points);
@@ -853,21 +999,57 @@ namespace seiche::fe
     std::vector<SymmetricTensor<2, dim>> strain(q.size());
     StressPeak                           body, zone;
     const double lambda = material.lambda(), mu = material.mu();
+    // Vertex sums of the stress tensor (Voigt) and the number of cells adding to each.
+    std::vector<std::array<double, 6>> vertex_stress;
+    std::vector<unsigned int>          vertex_cells;
+    std::vector<Point<dim>>            vertex_position;
+    if (nodal_average)
+      {
+        vertex_stress.assign(triangulation.n_vertices(), std::array<double, 6>{});
+        vertex_cells.assign(triangulation.n_vertices(), 0);
+        vertex_position.resize(triangulation.n_vertices());
+      }
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
         fv.reinit(cell);
         fv[displacement].get_function_symmetric_gradients(u, strain);
         for (unsigned k = 0; k < q.size(); ++k)
           {
-            const double vm =
-              von_mises(cauchy_stress<dim>(strain[k], lambda, mu, settings.plane_stress));
+            const auto   sigma = cauchy_stress<dim>(strain[k], lambda, mu, settings.plane_stress);
+            const double vm    = von_mises(sigma);
             StressPeak &peak = in_load_introduction_zone(fv.quadrature_point(k)) ? zone : body;
             if (vm > peak.von_mises)
               {
                 peak.von_mises = vm;
                 peak.location  = to_vector3<dim>(fv.quadrature_point(k));
               }
+            if (nodal_average)
+              {
+                // The vertex quadrature lists the cell's vertices in order.
+                const auto v = cell->vertex_index(k);
+                for (unsigned c = 0; c < 6; ++c)
+                  vertex_stress[v][c] += sigma[c];
+                ++vertex_cells[v];
+                vertex_position[v] = fv.quadrature_point(k);
+              }
           }
+      }
+    if (nodal_average)
+      {
+        *nodal_average = StressPeak();
+        for (unsigned v = 0; v < vertex_cells.size(); ++v)
+          if (vertex_cells[v] > 0 && !in_load_introduction_zone(vertex_position[v]))
+            {
+              std::array<double, 6> mean = vertex_stress[v];
+              for (double &c : mean)
+                c /= vertex_cells[v];
+              const double vm = von_mises(mean);
+              if (vm > nodal_average->von_mises)
+                {
+                  nodal_average->von_mises = vm;
+                  nodal_average->location  = to_vector3<dim>(vertex_position[v]);
+                }
+            }
       }
     return {body, zone};
   }
@@ -911,38 +1093,63 @@ namespace seiche::fe
         }
       dirichlet.compress(VectorOperation::insert);
     }
-    solution.displacement = make_vector(dof_handler.n_dofs());
-    solution.cg_iterations = solve_linear_system(f, dirichlet, solution.displacement);
-
-    // Rigid couplings: superpose the unit motions a so that every coupled surface receives
-    // exactly its applied wrench, Σ_m W_m a_m = W_applied − W_0.
     for (const auto &load : load_case.remote_loads)
       if (load.coupling == Coupling::rigid &&
           std::find(rigid_surfaces.begin(), rigid_surfaces.end(), load.surface) == rigid_surfaces.end())
         throw std::logic_error("rigid remote load on '" + load.surface +
                                "', which setup_system() was not told to couple");
-    if (!rigid_surfaces.empty())
+    // The applied wrench of every rigid coupling about its reference point.
+    std::vector<SurfaceWrench> applied(rigid_surfaces.size());
+    for (unsigned s = 0; s < rigid_surfaces.size(); ++s)
+      {
+        const Vector3 &c = rigid_reference_points[rigid_surfaces[s]];
+        for (const auto &load : load_case.remote_loads)
+          if (load.coupling == Coupling::rigid && load.surface == rigid_surfaces[s])
+            {
+              const Vector3 m = moment_about(load, c);
+              for (unsigned d = 0; d < 3; ++d)
+                {
+                  applied[s].force[d] += load.force[d];
+                  applied[s].moment[d] += m[d];
+                }
+            }
+      }
+    const unsigned n_modes = n_rigid_modes(dim);
+
+    solution.displacement = make_vector(dof_handler.n_dofs());
+    if (n_masters > 0)
+      {
+        // Master–slave: the wrenches act on the masters, whose solution is the rigid motion.
+        Vector<double> master_load(n_masters), masters;
+        for (unsigned s = 0; s < rigid_surfaces.size(); ++s)
+          for (unsigned k = 0; k < n_modes; ++k)
+            master_load(s * masters_per_coupling() + k) =
+              wrench_value(applied[s], wrench_component<dim>(k));
+        solution.cg_iterations =
+          solve_linear_system(f, dirichlet, solution.displacement, master_load, &masters);
+        for (unsigned s = 0; s < rigid_surfaces.size(); ++s)
+          {
+            std::array<double, 6> motion{};
+            for (unsigned k = 0; k < n_modes; ++k)
+              motion[wrench_component<dim>(k)] = masters(s * masters_per_coupling() + k);
+            solution.coupling_motions[rigid_surfaces[s]] = motion;
+          }
+      }
+    else
+      solution.cg_iterations = solve_linear_system(f, dirichlet, solution.displacement);
+
+    // Unit motions: superpose them with amplitudes a such that every coupled surface
+    // receives exactly its applied wrench, Σ_m W_m a_m = W_applied − W_0.
+    if (n_masters == 0 && !rigid_surfaces.empty())
       {
         compute_unit_motions();
-        const unsigned n_modes = n_rigid_modes(dim);
         Vector<double> residual(n_modes * rigid_surfaces.size());
         for (unsigned s = 0; s < rigid_surfaces.size(); ++s)
           {
             const Vector3      &c  = rigid_reference_points[rigid_surfaces[s]];
             const SurfaceWrench w0 = surface_wrench(rigid_surfaces[s], solution.displacement, f, c);
-            SurfaceWrench       applied;
-            for (const auto &load : load_case.remote_loads)
-              if (load.coupling == Coupling::rigid && load.surface == rigid_surfaces[s])
-                {
-                  const Vector3 m = moment_about(load, c);
-                  for (unsigned d = 0; d < 3; ++d)
-                    {
-                      applied.force[d] += load.force[d];
-                      applied.moment[d] += m[d];
-                    }
-                }
             for (unsigned k = 0; k < n_modes; ++k)
-              residual(s * n_modes + k) = wrench_value(applied, wrench_component<dim>(k)) -
+              residual(s * n_modes + k) = wrench_value(applied[s], wrench_component<dim>(k)) -
                                           wrench_value(w0, wrench_component<dim>(k));
           }
         FullMatrix<double> inverse(unit_motions.wrench_matrix.m());
@@ -978,7 +1185,7 @@ namespace seiche::fe
     solution.equilibrium_error = equilibrium_error(load_case, solution);
 
     std::tie(solution.peak_body, solution.peak_load_introduction) =
-      stress_peaks(solution.displacement);
+      stress_peaks(solution.displacement, &solution.peak_body_nodal_average);
     return solution;
   }
 

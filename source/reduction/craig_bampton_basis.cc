@@ -1,3 +1,4 @@
+#include <seiche/fe/sparse_cholesky.h>
 #include <seiche/fe/von_mises.h>
 #include <seiche/io/atomic_file.h>
 #include <seiche/reduction/craig_bampton_basis.h>
@@ -9,8 +10,6 @@
 #include <deal.II/numerics/data_out.h>
 
 #include <Eigen/Eigenvalues>
-
-#include <Epetra_CrsMatrix.h>
 
 #include <algorithm>
 #include <cmath>
@@ -33,29 +32,6 @@ namespace seiche::reduction
         return c == mode ? 1.0 : 0.0;
       const Eigen::Vector3d axis = Eigen::Vector3d::Unit(mode - 3);
       return axis.cross(x - node)[c];
-    }
-
-    SparseMatrix to_eigen(const TrilinosWrappers::SparseMatrix &A)
-    {
-      // Row views of the Epetra matrix: deal.II's entry iterator copies every row it visits
-      // and took minutes on the load cell's 3e5 DOFs.
-      const Epetra_CrsMatrix             &E = A.trilinos_matrix();
-      std::vector<Eigen::Triplet<double>> entries;
-      entries.reserve(E.NumMyNonzeros());
-      for (int row = 0; row < E.NumMyRows(); ++row)
-        {
-          int     n = 0;
-          double *values = nullptr;
-          int    *columns = nullptr;
-          E.ExtractMyRowView(row, n, values, columns);
-          const auto i = E.RowMap().GID(row);
-          for (int j = 0; j < n; ++j)
-            if (values[j] != 0)
-              entries.emplace_back(i, E.ColMap().GID(columns[j]), values[j]);
-        }
-      SparseMatrix B(A.m(), A.n());
-      B.setFromTriplets(entries.begin(), entries.end());
-      return B;
     }
 
     /// deal.II → VTK vertex order (hexahedra are lexicographic in deal.II).
@@ -225,8 +201,8 @@ namespace seiche::reduction
       TimerOutput::Scope t(timer, "assembly");
       elasticity->assemble_system();
       elasticity->assemble_mass_matrix();
-      K    = to_eigen(elasticity->get_stiffness_matrix());
-      M    = to_eigen(elasticity->get_mass_matrix());
+      K    = fe::to_eigen(elasticity->get_stiffness_matrix());
+      M    = fe::to_eigen(elasticity->get_mass_matrix());
       K_ii = project(K, {});
       M_ii = project(M, {});
     }

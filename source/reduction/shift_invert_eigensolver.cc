@@ -169,11 +169,9 @@ namespace seiche::reduction
                                   std::to_string(stiffness.rows()) + " and " +
                                   std::to_string(mass.rows()));
     const SparseMatrix shifted = stiffness - shift * mass;
-    factorisation.compute(shifted);
-    if (factorisation.info() != Eigen::Success)
-      throw std::runtime_error("eigenproblem: K − σ M (σ = " + std::to_string(shift) +
-                               ") is not positive definite; the shift must lie below the "
-                               "lowest eigenvalue");
+    factorisation = std::make_unique<fe::SparseCholesky>(
+      shifted, "eigenproblem: K − σ M (σ = " + std::to_string(shift) +
+                 ", the shift must lie below the lowest eigenvalue)");
   }
 
   EigenPairs ShiftInvertEigensolver::solve(const unsigned int n, const double tolerance) const

@@ -6,10 +6,15 @@
 //  - CG preconditioned with Trilinos ML smoothed aggregation given the rigid-body modes
 //    (3 translations + 3 rotations in 3-D) built from the DoF support points, since 9.4 has
 //    no helper for the rotations (doc/field_notes.md);
-//  - one factorisation-free setup shared by every load case: supports are fixed for the
-//    model, loads vary per case; a rigid (RBE2-like) coupling is solved exactly by
-//    superposing the unit rigid motions of its surface (static condensation of the
-//    interface, the Guyan part of Craig–Bampton);
+//  - one setup shared by every load case: supports are fixed for the model, loads vary per
+//    case; a rigid (RBE2-like) coupling makes its surface's DoFs slaves of six master DoFs
+//    (translation and rotation of the reference point) appended after the DoFHandler's, as
+//    AffineConstraints lines u_i = t_c + (θ × (x_i − c))_c, so that the coupling's wrench acts
+//    on the masters and every load case costs one solve of the condensed system; that solve is
+//    AMG-CG (ML with the rigid-body modes, masters included) or a CHOLMOD Cholesky
+//    factorisation computed once and reused by back-substitution (fe/sparse_cholesky.h). The
+//    former superposition of the surface's unit rigid motions (one solve per rigid mode) is
+//    kept as a reference (Settings::rigid_coupling);
 //  - von Mises stress evaluated at the vertices of every cell, where the linear (P2) or
 //    constant (P1) stress of a simplex takes its extremes, split into the peak of the body and
 //    the peak next to idealised load introductions (clamps, rigid couplings), which does not
@@ -20,6 +25,8 @@
 #include <seiche/fe/gmsh_mesh.h>
 #include <seiche/fe/load_case.h>
 #include <seiche/fe/material.h>
+
+#include <deal.II/lac/vector.h>
 
 #include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -63,6 +70,10 @@ namespace seiche::fe
     StressPeak peak_body;
     /// Peak von Mises within the load-introduction zones (singular, reported apart).
     StressPeak peak_load_introduction;
+    /// Peak von Mises outside the zones under the nodal-averaging convention of most codes
+    /// (CalculiX, Abaqus): the stress tensor averaged at each mesh vertex over the cells that
+    /// share it, then σ_vm. peak_body is the per-cell maximum, which is never below it.
+    StressPeak peak_body_nodal_average;
     /// Reactions of supports and rigid couplings: the wrench each surface receives.
     std::map<std::string, SurfaceWrench> surface_wrenches;
     /// Rigid motion (u_x, u_y, u_z, θ_x, θ_y, θ_z) of each rigid coupling's reference point.
@@ -75,12 +86,39 @@ namespace seiche::fe
     double equilibrium_error = std::numeric_limits<double>::quiet_NaN();
   };
 
+  class SparseCholesky;
+
+  /// How the condensed system K_c x = b of a load case is solved.
+  enum class LinearSolver
+  {
+    amg_cg,  ///< CG preconditioned with ML smoothed aggregation
+    cholesky ///< CHOLMOD supernodal Cholesky, factorised once, back-substitution per solve
+  };
+
+  /// How rigid couplings enter the system.
+  enum class RigidCouplingMethod
+  {
+    /// The surface's DoFs are slaves of six master DoFs (one solve per load case).
+    master_slave,
+    /// The surface is held and its unit rigid motions are superposed (one solve per rigid
+    /// mode of every coupling, plus one per load case): the former method, a reference.
+    unit_motions
+  };
+
   template <int dim>
   class ElasticityProblem
   {
   public:
     struct Settings
     {
+      LinearSolver        solver         = LinearSolver::amg_cg;
+      RigidCouplingMethod rigid_coupling = RigidCouplingMethod::master_slave;
+      /// ML smoothed aggregation (amg_cg): drop tolerance of the strength-of-connection
+      /// graph, smoother (an ML name: Chebyshev, symmetric Gauss-Seidel, ...) and its sweeps;
+      /// measured in benchmarks/fe/README.md.
+      double       aggregation_threshold = 1e-2;
+      std::string  smoother_type         = "Chebyshev";
+      unsigned int smoother_sweeps       = 2;
       unsigned int degree = 2;
       /// 2-D only: plane stress instead of plane strain.
       bool         plane_stress = false;
@@ -118,11 +156,16 @@ namespace seiche::fe
     /// The force balance of a solved load case (StaticSolution::equilibrium_error).
     double equilibrium_error(const LoadCase &load_case, const StaticSolution &solution) const;
 
-    /// Solve K u = f with u prescribed at the constrained DoFs (`dirichlet` holds those values,
-    /// the rest of it is ignored); returns CG iterations.
+    /// Solve K u = f with u prescribed at the supported DoFs (`dirichlet` holds those values,
+    /// the rest of it is ignored) and, with master–slave couplings, the wrench `master_load`
+    /// (F, M about the reference point per coupling, n_master_dofs() entries; empty: none) on
+    /// the couplings' masters, whose solved values go to `masters` when given. Returns the
+    /// CG iterations (0 for a direct solve).
     unsigned int solve_linear_system(const dealii::TrilinosWrappers::MPI::Vector &f,
                                      const dealii::TrilinosWrappers::MPI::Vector &dirichlet,
-                                     dealii::TrilinosWrappers::MPI::Vector       &u);
+                                     dealii::TrilinosWrappers::MPI::Vector       &u,
+                                     const dealii::Vector<double> &master_load = {},
+                                     dealii::Vector<double>       *masters     = nullptr);
 
     /// The load vector of a load case without its rigid remote loads.
     dealii::TrilinosWrappers::MPI::Vector assemble_load_vector(const LoadCase &load_case);
@@ -167,10 +210,18 @@ namespace seiche::fe
     const Settings                 &get_settings() const { return settings; }
     dealii::TimerOutput            &get_timer() { return timer; }
     bool                            is_simplex_mesh() const { return simplex; }
+    /// Master DoFs of the rigid couplings (appended after the DoFHandler's in the condensed
+    /// system): n_rigid_modes(dim) per coupling, padded in 2-D to a multiple of dim for ML's
+    /// nodal blocks; 0 with unit motions.
+    unsigned int n_master_dofs() const { return n_masters; }
     /// CG iterations of every solve so far, in order (unit motions of rigid couplings included).
     const std::vector<unsigned int> &get_solve_iterations() const { return solve_iterations; }
 
   private:
+    /// Body and zone peaks per cell, and the body peak of the vertex-averaged stress when
+    /// `nodal_average` is given.
+    std::pair<StressPeak, StressPeak> stress_peaks(const dealii::TrilinosWrappers::MPI::Vector &u,
+                                                   StressPeak *nodal_average) const;
     /// ∫_S dA and ∫_S x dA over a named surface.
     std::pair<double, dealii::Point<dim>> surface_area_and_moment(const std::string &surface) const;
 
@@ -197,13 +248,22 @@ namespace seiche::fe
     std::map<std::string, dealii::IndexSet>   dofs_of_surface;
     std::map<std::string, Vector3>            rigid_reference_points;
     std::vector<dealii::Point<dim>>           support_points;
+    std::vector<unsigned char>                dof_component; ///< vector component of each DoF
     /// Bounding boxes of the clamped and rigidly coupled surfaces, widened by the
     /// load-introduction distance.
     std::vector<std::pair<dealii::Point<dim>, dealii::Point<dim>>> load_introduction_boxes;
 
+    /// Supports (homogeneous lines) and rigid couplings (slave lines on the masters, or
+    /// homogeneous lines with unit motions), on n_dofs + n_masters indices.
     dealii::AffineConstraints<double>       constraints;
+    unsigned int                            n_masters = 0;
+    unsigned int                            masters_per_coupling() const;
     dealii::TrilinosWrappers::SparseMatrix  stiffness_matrix;  ///< K, no constraints
-    dealii::TrilinosWrappers::SparseMatrix  condensed_matrix;  ///< K with Dirichlet rows/columns
+    /// Cᵀ K C on n_dofs + n_masters rows, constrained rows and columns trivial.
+    dealii::TrilinosWrappers::SparseMatrix  condensed_matrix;
+    std::unique_ptr<SparseCholesky>         cholesky; ///< of condensed_matrix, on first use
+    /// x = K_c⁻¹ b on the condensed system; returns CG iterations (0 for Cholesky).
+    unsigned int solve_condensed(const dealii::Vector<double> &b, dealii::Vector<double> &x);
     dealii::TrilinosWrappers::SparseMatrix  mass_matrix;
     dealii::TrilinosWrappers::PreconditionAMG preconditioner;
     bool                                    preconditioner_ready = false;

@@ -1,6 +1,7 @@
 // The lowest eigenpairs of a symmetric generalised eigenproblem K x = λ M x of a large sparse
 // model, by shift-invert Lanczos: ARPACK (through deal.II's ArpackSolver) iterates on
-// (K − σ M)⁻¹ M, with (K − σ M) factorised once by CHOLMOD's supernodal Cholesky.
+// (K − σ M)⁻¹ M, with (K − σ M) factorised once by CHOLMOD's supernodal Cholesky
+// (fe::SparseCholesky, which the static solver shares).
 //
 // Why this route on deal.II 9.4: ArpackSolver takes any operator with vmult(), so the inverse
 // can be a sparse direct factorisation of exactly the matrix we need (the interior block of a
@@ -28,9 +29,12 @@
 // model, its part orthogonal to the constraint forces Gᵀ μ).
 #pragma once
 
-#include <Eigen/CholmodSupport>
+#include <seiche/fe/sparse_cholesky.h>
+
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
+
+#include <memory>
 
 namespace seiche::reduction
 {
@@ -60,7 +64,7 @@ namespace seiche::reduction
     Eigen::MatrixXd solve_stiffness(const Eigen::MatrixXd &b, double tolerance = 1e-13) const;
 
     /// (K − σ M)⁻¹ b.
-    Eigen::MatrixXd solve_shifted(const Eigen::MatrixXd &b) const { return factorisation.solve(b); }
+    Eigen::MatrixXd solve_shifted(const Eigen::MatrixXd &b) const { return factorisation->solve(b); }
 
     double              shift() const { return sigma; }
     unsigned int        size() const { return static_cast<unsigned int>(stiffness.rows()); }
@@ -71,7 +75,7 @@ namespace seiche::reduction
     const SparseMatrix &stiffness;
     const SparseMatrix &mass;
     double              sigma;
-    Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> factorisation;
+    std::unique_ptr<fe::SparseCholesky> factorisation;
   };
 
   /// A model that differs from the factorised one (n DOFs) by a small border: e extension DOFs

@@ -20,6 +20,8 @@
 #include <deal.II/base/utilities.h>
 #include <deal.II/numerics/data_out.h>
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -31,6 +33,14 @@ namespace seiche::app
   {
     using seiche::io::format_number;
     constexpr unsigned int max_load_cases = 8;
+
+    /// Peak resident memory of the process so far (getrusage: kB on Linux).
+    double peak_resident_memory_bytes()
+    {
+      struct rusage usage;
+      getrusage(RUSAGE_SELF, &usage);
+      return 1024.0 * static_cast<double>(usage.ru_maxrss);
+    }
 
     struct LoadCaseSettings
     {
@@ -115,6 +125,11 @@ namespace seiche::app
       prm.declare_entry("Degree", "2", Integer(1, 3),
                         "Polynomial degree. Linear tetrahedra lock in bending: use 2 for stress.");
       prm.declare_entry("Plane stress", "false", Bool(), "2-D only: plane stress (else plane strain).");
+      prm.declare_entry("Solver", "AMG-CG", Selection("AMG-CG|Cholesky"),
+                        "AMG-CG: CG preconditioned with ML smoothed aggregation, one solve per "
+                        "load case. Cholesky: CHOLMOD's sparse Cholesky factorisation, computed "
+                        "once and reused by every load case (more memory). Rigid couplings are "
+                        "master-slave constraints in both (benchmarks/fe/README.md).");
       prm.declare_entry("Solver tolerance", "1e-10", Double(0, 1e-2),
                         "Relative residual of the AMG-preconditioned CG solver.");
       prm.declare_entry("Load introduction distance", "0.002", Double(0),
@@ -191,6 +206,8 @@ namespace seiche::app
       config.fe_settings.degree                     = prm.get_integer("Degree");
       config.fe_settings.plane_stress               = prm.get_bool("Plane stress");
       config.fe_settings.relative_tolerance         = prm.get_double("Solver tolerance");
+      config.fe_settings.solver = prm.get("Solver") == "Cholesky" ? fe::LinearSolver::cholesky :
+                                                                    fe::LinearSolver::amg_cg;
       config.fe_settings.load_introduction_distance = prm.get_double("Load introduction distance");
       config.write_vtu                              = prm.get_bool("Write VTU");
       prm.leave_subsection();
@@ -320,6 +337,7 @@ namespace seiche::app
       result.n_cells = triangulation.n_active_cells();
 
       typename fe::ElasticityProblem<dim>::Settings settings;
+      settings.solver                     = config.fe_settings.solver;
       settings.degree                     = config.fe_settings.degree;
       settings.plane_stress               = config.fe_settings.plane_stress;
       settings.relative_tolerance         = config.fe_settings.relative_tolerance;
@@ -348,7 +366,9 @@ namespace seiche::app
           std::cout << "    load case '" << lc.name << "': peak von Mises "
                     << r.solution.peak_body.von_mises / 1e6 << " MPa (body), "
                     << r.solution.peak_load_introduction.von_mises / 1e6
-                    << " MPa (load introduction)" << std::endl;
+                    << " MPa (load introduction), "
+                    << r.solution.peak_body_nodal_average.von_mises / 1e6
+                    << " MPa (body, nodal average)" << std::endl;
           if (write_output)
             {
               const std::string name = "loadcase_" + std::to_string(c + 1) + ".vtu";
@@ -441,6 +461,8 @@ namespace seiche::app
           cases.push_back({{"name", config.load_cases[c].load_case.name},
                            {"max_von_mises_Pa", peak},
                            {"max_von_mises_location_m", finest.cases[c].solution.peak_body.location},
+                           {"max_von_mises_nodal_average_Pa",
+                            finest.cases[c].solution.peak_body_nodal_average.von_mises},
                            {"load_introduction_peak_Pa",
                             finest.cases[c].solution.peak_load_introduction.von_mises},
                            {"load_introduction_peak_location_m",
@@ -472,6 +494,7 @@ namespace seiche::app
         {"governing_load_case", config.load_cases[governing].load_case.name},
         {"max_von_mises_Pa", g.peak_body.von_mises},
         {"max_von_mises_location_m", g.peak_body.location},
+        {"max_von_mises_nodal_average_Pa", g.peak_body_nodal_average.von_mises},
         {"load_introduction_peak_Pa", g.peak_load_introduction.von_mises},
         {"yield_strength_Pa", yield},
         {"ultimate_strength_Pa", ultimate},
@@ -488,6 +511,7 @@ namespace seiche::app
         {"load_cases", cases},
         {"timing_s", finest.seconds},
         {"wall_time_s", wall_time},
+        {"peak_resident_memory_bytes", peak_resident_memory_bytes()},
         {"cpu_time_s", cpu_time}};
       io::write_json(context.output_directory / "summary.json", summary);
 
