@@ -12,9 +12,10 @@
 // unit-motions` selects the former superposition of unit rigid motions (one CG solve per rigid
 // mode, 6, and one for the load case). `--solver cholesky` factorises the condensed system
 // with CHOLMOD instead of AMG-CG; "factorisation" is then its time and "solve" the
-// back-substitution. `--threshold`, `--smoother`, `--sweeps` set ML's aggregation threshold,
-// smoother type and sweeps. The peak resident memory of the process so far (getrusage) is
-// printed per run.
+// back-substitution. `--threshold`, `--smoother`, `--sweeps`, `--higher-order` set ML's
+// aggregation threshold, smoother type and sweeps, and whether it gets its higher-order-
+// elements setting. The peak resident memory of the process so far (getrusage) is printed
+// per run.
 //
 //   seiche_fe_benchmark [--geo FILE] [--geometry NAME=VALUE,...] [--size-parameter NAME]
 //                       [--degrees 1,2]
@@ -23,6 +24,7 @@
 //                       [--zone DISTANCE] [--csv FILE]
 //                       [--solver cg|cholesky] [--coupling master-slave|unit-motions]
 //                       [--threshold T] [--smoother NAME] [--sweeps N]
+//                       [--higher-order true|false]
 #include <seiche/fe/elasticity_problem.h>
 
 #include <deal.II/base/mpi.h>
@@ -148,6 +150,8 @@ namespace
           o.solver.smoother_type = value;
         else if (arg == "--sweeps")
           o.solver.smoother_sweeps = std::stoi(value);
+        else if (arg == "--higher-order")
+          o.solver.higher_order_elements = value == "true";
         else
           throw std::invalid_argument("unknown option '" + arg + "'");
       }

@@ -520,7 +520,7 @@ namespace seiche::fe
       }
 
     amg.elliptic              = true;
-    amg.higher_order_elements = settings.degree > 1;
+    amg.higher_order_elements = settings.degree > 1 && settings.higher_order_elements;
     amg.aggregation_threshold = settings.aggregation_threshold;
     amg.smoother_sweeps       = settings.smoother_sweeps;
     amg.smoother_type         = settings.smoother_type.c_str();

@@ -119,6 +119,8 @@ namespace seiche::fe
       double       aggregation_threshold = 1e-2;
       std::string  smoother_type         = "Chebyshev";
       unsigned int smoother_sweeps       = 2;
+      /// ML's setting for higher-order elements (degree > 1 only).
+      bool higher_order_elements = true;
       unsigned int degree = 2;
       /// 2-D only: plane stress instead of plane strain.
       bool         plane_stress = false;
