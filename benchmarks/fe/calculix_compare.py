@@ -119,7 +119,8 @@ def read_msh41(path):
 
 
 def write_calculix(path, nodes, tets, triangles, clamp, coupled, force, material):
-    """The C3D10 model; returns the node coordinates (mid-edge nodes included) and the sets."""
+    """The C3D10 model; returns the node coordinates (mid-edge nodes included) and the sets.
+    Numbers are written in at most 20 characters: CalculiX reads every field with f20.0."""
     coords = dict(nodes)
     next_id = max(coords) + 1
     midpoint = {}
@@ -171,9 +172,9 @@ def write_calculix(path, nodes, tets, triangles, clamp, coupled, force, material
     with open(path, "w") as out:
         out.write("*HEADING\nS-beam load cell, same mesh as Seiche (calculix_compare.py)\n*NODE\n")
         for n, p in coords.items():
-            out.write(f"{n}, {p[0]:.17g}, {p[1]:.17g}, {p[2]:.17g}\n")
-        out.write(f"{ref_node}, {reference[0]:.17g}, {reference[1]:.17g}, {reference[2]:.17g}\n")
-        out.write(f"{rot_node}, {reference[0]:.17g}, {reference[1]:.17g}, {reference[2]:.17g}\n")
+            out.write(f"{n}, {p[0]:.12e}, {p[1]:.12e}, {p[2]:.12e}\n")
+        out.write(f"{ref_node}, {reference[0]:.12e}, {reference[1]:.12e}, {reference[2]:.12e}\n")
+        out.write(f"{rot_node}, {reference[0]:.12e}, {reference[1]:.12e}, {reference[2]:.12e}\n")
         out.write("*ELEMENT, TYPE=C3D10, ELSET=EALL\n")
         for k, e in enumerate(elements, start=1):
             out.write(f"{k}, " + ", ".join(map(str, e[:8])) + ",\n" + ", ".join(map(str, e[8:])) + "\n")
@@ -182,13 +183,13 @@ def write_calculix(path, nodes, tets, triangles, clamp, coupled, force, material
             for k in range(0, len(members), 12):
                 out.write(", ".join(map(str, members[k:k + 12])) + "\n")
         out.write(f"*RIGID BODY, NSET=NCOUPLED, REF NODE={ref_node}, ROT NODE={rot_node}\n")
-        out.write(f"*MATERIAL, NAME=STEEL\n*ELASTIC\n{material[0]:.17g}, {material[1]:.17g}\n")
+        out.write(f"*MATERIAL, NAME=STEEL\n*ELASTIC\n{material[0]:.12e}, {material[1]:.12e}\n")
         out.write("*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL\n")
         out.write("*BOUNDARY\nNCLAMP, 1, 3, 0.\n")
         out.write("*STEP\n*STATIC, SOLVER=SPOOLES\n*CLOAD\n")
         for d in range(3):
             if force[d] != 0:
-                out.write(f"{ref_node}, {d + 1}, {force[d]:.17g}\n")
+                out.write(f"{ref_node}, {d + 1}, {force[d]:.12e}\n")
         out.write("*NODE FILE\nU\n*EL FILE\nS\n*END STEP\n")
     return coords, clamp_nodes, coupled_nodes
 
@@ -228,6 +229,7 @@ def main():
     parser.add_argument("--work", default="calculix_compare")
     args = parser.parse_args()
     force = [float(f) for f in args.force.split(",")]
+    args.seiche = str(Path(args.seiche).resolve())
     work = Path(args.work).resolve()
     (work / "seiche").mkdir(parents=True, exist_ok=True)
     (work / "ccx").mkdir(parents=True, exist_ok=True)
