@@ -115,8 +115,9 @@ namespace seiche::fe
       RigidCouplingMethod rigid_coupling = RigidCouplingMethod::master_slave;
       /// ML smoothed aggregation (amg_cg): drop tolerance of the strength-of-connection
       /// graph, smoother (an ML name: Chebyshev, symmetric Gauss-Seidel, ...) and its sweeps;
-      /// measured in benchmarks/fe/README.md.
-      double       aggregation_threshold = 1e-2;
+      /// measured in benchmarks/fe/README.md: threshold 0 (no weak connection dropped) cut
+      /// the load cell's ML set-up by 37 % and its CG iterations from 70 to 53 against 1e-2.
+      double       aggregation_threshold = 0;
       std::string  smoother_type         = "Chebyshev";
       unsigned int smoother_sweeps       = 2;
       /// ML's setting for higher-order elements (degree > 1 only).
