@@ -22,14 +22,7 @@ namespace
     const std::string env = "env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT -u OMP_NUM_THREADS "
                             "-u SEICHE_OPENMP_ENVIRONMENT OMP_DISPLAY_ENV=verbose " +
                             settings + " ";
-    RunResult   result;
-    FILE       *pipe = popen((env + seiche_binary() + " --help 2>&1").c_str(), "r");
-    std::array<char, 4096> buffer;
-    while (pipe && std::fgets(buffer.data(), buffer.size(), pipe))
-      result.output += buffer.data();
-    const int status = pipe ? pclose(pipe) : -1;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return result;
+    return run_seiche("--help", env);
   }
 
   /// The value of `name` in the last report (the one of the process that ran).

@@ -34,10 +34,11 @@ namespace seiche::testing
     return s ? s : ".";
   }
 
-  inline RunResult run_seiche(const std::string &arguments)
+  /// Runs the binary with `arguments`; `environment` is a shell prefix (e.g. "env A=1 ").
+  inline RunResult run_seiche(const std::string &arguments, const std::string &environment = "")
   {
     RunResult   result;
-    const auto  command = seiche_binary() + " " + arguments + " 2>&1";
+    const auto  command = environment + seiche_binary() + " " + arguments + " 2>&1";
     FILE       *pipe    = popen(command.c_str(), "r");
     std::array<char, 4096> buffer;
     while (pipe && std::fgets(buffer.data(), buffer.size(), pipe))

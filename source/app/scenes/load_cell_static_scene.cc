@@ -426,7 +426,9 @@ namespace seiche::app
       const double       ultimate = config.material.ultimate_strength;
 
       // One verdict per load case (assessment/safety_verdict.h), at the upper edge of the mesh
-      // band; the governing case is the one with the least margin, S_b / S_required.
+      // band; the governing case is the one with the least margin, S_b / S_required, the first
+      // of those tied to round-off (the rated case and its 150 % overload judged at yield/1.5
+      // and yield have the same margin in a linear model).
       nlohmann::json cases = nlohmann::json::array();
       std::vector<assessment::SafetyVerdict> verdicts;
       std::vector<double>                    bands(config.load_cases.size(), 0.0);
@@ -443,7 +445,7 @@ namespace seiche::app
           const auto margin = [&](const unsigned i) {
             return verdicts[i].safety_factor_with_band / criteria(i).required_safety_factor;
           };
-          if (margin(c) < margin(governing))
+          if (margin(c) < margin(governing) * (1 - 1e-9))
             governing = c;
           const assessment::SafetyVerdict &v = verdicts[c];
           nlohmann::json series = nlohmann::json::array();
