@@ -2,9 +2,11 @@
 #include <seiche/base/roll_pitch_yaw.h>
 #include <seiche/sph/tank_fluid.h>
 #include <seiche/io/progress_display.h>
+#include <seiche/mbd/static_equilibrium.h>
 #include <seiche/rig/fluid_run.h>
 #include <seiche/sph/probes.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -53,6 +55,26 @@ namespace seiche::rig
     return poses;
   }
 
+  TankMotionReach tank_motion_reach(const std::vector<mbd::PoseOffset> &offsets,
+                                    const double sample_step, const sph::RectangularTank &tank)
+  {
+    const double    radius = std::hypot(0.5 * tank.length, 0.5 * tank.breadth, tank.height);
+    TankMotionReach r;
+    double          sweep = 0;
+    for (std::size_t k = 0; k < offsets.size(); ++k)
+      {
+        r.excursion = r.excursion.cwiseMax(offsets[k].translation.cwiseAbs());
+        sweep       = std::max(sweep, offsets[k].rotation.norm() * radius);
+        if (k > 0)
+          r.max_speed = std::max(r.max_speed,
+                                 ((offsets[k].translation - offsets[k - 1].translation).norm() +
+                                  (offsets[k].rotation - offsets[k - 1].rotation).norm() * radius) /
+                                   sample_step);
+      }
+    r.excursion.array() += sweep;
+    return r;
+  }
+
   template <int dim>
   void validate_fluid_run(const FluidRunSettings &settings,
                           const std::vector<sph::RigidBodyState> &poses)
@@ -72,6 +94,11 @@ namespace seiche::rig
     c.tank.require_inside(c.probes.p1(c.tank, h), "probe P1 (Probes/P1 height, Probes/Inset)", dim);
     c.tank.require_inside(c.probes.p2(c.tank, h),
                           "probe P2 (Probes/P2 distance from wall, Probes/Inset)", dim);
+    for (const TankPoint &p : c.probes.pressure_probes)
+      c.tank.require_inside(p.point, "probe " + p.name + " (Probes/Pressure probes)", dim);
+    for (const TankPoint &g : c.probes.wave_gauges)
+      c.tank.require_inside(Eigen::Vector3d(g.point.x(), g.point.y(), 0.5 * c.tank.height),
+                            "wave gauge " + g.name + " (Probes/Wave gauges)", dim);
     c.coupling.validate();
     if (!(c.coupling.multibody_time_step <= 0.01 * c.rig.schedule.period))
       throw std::invalid_argument("Coupling/Multibody time step: expected a step of at most T/100");
@@ -98,6 +125,11 @@ namespace seiche::rig
     // acts; the fluid's walls follow it.
     const mbd::Marker           frame = rig.tank().marker_at_world(Eigen::Vector3d::Zero());
     const coupling::CoupledBody body(frame, rig.tank_load());
+    // A motion that starts away from home (a phase without the ramp, a table's first row)
+    // takes the rig there first, so that the water settles where the tank starts.
+    const mbd::PoseOffset start_offset = c.rig.motion->offset(0.);
+    if (!start_offset.translation.isZero(0.) || !start_offset.rotation.isZero(0.))
+      mbd::solve_static_equilibrium(system, 0.);
 
     sph::WeaklyCompressibleSPH<dim> fluid(c.fluid);
     const unsigned wall = sph::add_tank_fluid<dim>(fluid, c.tank, c.depth(), body.state(), c.domain);
@@ -106,6 +138,14 @@ namespace seiche::rig
     const double                  h = fluid.smoothing_length();
     const sph::PressureProbe<dim> probe1(sph::from_3d<dim>(c.probes.p1(c.tank, h)), int(wall)),
       probe2(sph::from_3d<dim>(c.probes.p2(c.tank, h)), int(wall));
+    std::vector<sph::PressureProbe<dim>>  probes;
+    std::vector<sph::ElevationProbe<dim>> gauges;
+    for (const TankPoint &p : c.probes.pressure_probes)
+      probes.emplace_back(sph::from_3d<dim>(p.point), int(wall));
+    for (const TankPoint &g : c.probes.wave_gauges)
+      gauges.emplace_back(sph::from_3d<dim>(Eigen::Vector3d(g.point.x(), g.point.y(), 0.)),
+                          c.tank.height, int(wall));
+    std::vector<double> probe_peaks(probes.size(), 0.);
 
     CellMonitor  monitor(rig, c.rig.stress_model, c.rig.schedule.steady_start());
     const auto   take_sample = [&](const double t) {
@@ -113,10 +153,16 @@ namespace seiche::rig
       sample_platform(rig, system, integrator, s);
       s.p1 = probe1.measure(fluid);
       s.p2 = probe2.measure(fluid);
+      for (const auto &p : probes)
+        s.pressures.push_back(p.measure(fluid));
+      for (const auto &g : gauges)
+        s.elevations.push_back(g.measure(fluid));
       return s;
     };
     const auto commit = [&](const RigSample &s) {
       monitor.commit(s);
+      for (std::size_t k = 0; k < probes.size(); ++k)
+        probe_peaks[k] = std::max(probe_peaks[k], s.pressures[k]);
       if (observer)
         observer->sample(s);
     };
@@ -181,6 +227,7 @@ namespace seiche::rig
     r.n_particles   = fluid.n_particles();
     r.sph_steps     = fluid.n_steps();
     r.max_fluid_speed = fluid.max_fluid_speed();
+    r.probe_peaks     = probe_peaks;
     r.multibody_steps = static_cast<unsigned long>(std::llround(driver.time() / c.coupling.multibody_time_step));
     r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;

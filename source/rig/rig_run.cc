@@ -37,12 +37,17 @@ namespace seiche::rig
     s.newton_iterations    = integrator.last_step().iterations;
   }
 
+  double motion_sample_step(const MotionSchedule &schedule)
+  {
+    return std::min(0.01, 0.01 * schedule.period);
+  }
+
   std::vector<mbd::PoseOffset> check_motion_reachable(const RigParameters       &rig,
                                                       const mbd::PlatformMotion &motion,
                                                       const MotionSchedule      &schedule)
   {
     return mbd::check_motion_reachable(rig.platform.geometry, motion, schedule.end_time(),
-                                       std::min(0.01, 0.01 * schedule.period));
+                                       motion_sample_step(schedule));
   }
 
   RunResult run_solid(const RigRunSettings &settings, RigObserver *observer)

@@ -9,6 +9,8 @@
 
 #include "run_seiche.h"
 
+#include <seiche/io/csv_writer.h>
+
 #include <cmath>
 #include <iomanip>
 #include <regex>
@@ -150,4 +152,112 @@ TEST(PlatformFluidScene, UncertaintyBandFromIndependentRunsJudgesItsUpperEdge)
   std::cout << "peak " << peak << " Pa; band " << band << " (Δx " << band_spacing << ", Δt_mbd "
             << band_step << ", round-off " << band_round_off << "); safety " << safety << " → "
             << safety_band << std::endl;
+}
+
+// The platform's motion as sines with a phase and without the ramp, or as a table, and the
+// user's pressure probes and wave gauges in the coupled scene (README.md, Motion tables and
+// Probes). A cosine start, x = A sin(2π(t − t₀)/T + π/2) with no ramp, holds the platform at
+// x = A until t₀; the table's knots are met exactly by its interpolation. At t = 0 the water
+// is at rest, so a probe near the bottom reads the hydrostatic ρ g (d − z) and a gauge the
+// fill depth d = 0.75 · 0.535 m. Motions a 2-D slice cannot follow, tables that end early,
+// probes outside the tank and repeated names are refused before any work.
+TEST(PlatformFluidScene, HarmonicWithPhaseTableAndUserProbes)
+{
+  namespace st   = seiche::testing;
+  const auto dir = st::fresh_directory("platform_fluid_motions");
+  const double A = 0.02, T = 1.12, t0 = 0.2, d = 0.75 * 0.535, rho = 1000., g = 9.80665;
+  const std::string base = st::with_settings(
+    st::read_text(st::source_dir() / "prm" / "platform_fluid.prm"),
+    {{"Particle spacing", "0.016"}, {"Periods", "1"}, {"Rest time", std::to_string(t0)},
+     {"Ramp periods", "0"}, {"Particle output interval", "0"}, {"Rig VTU interval", "0"},
+     {"Model", "rigid"}, {"Solid filler comparison", "false"}, {"Band spacing ratio", "0"},
+     {"Band time step ratio", "0"}, {"Band round-off runs", "0"},
+     {"Inset", "1.5\n  set Pressure probes = bottom: 0.2, 0, 0.03\n"
+               "  set Wave gauges = middle: 0; right: 0.3"}});
+  const auto run = [&](const std::string &name, const std::string &motion,
+                       const std::vector<std::pair<std::string, std::string>> &more = {}) {
+    auto settings = more;
+    settings.insert(settings.begin(), {"Amplitude", "0.087\n" + motion});
+    st::write_text(dir / (name + ".prm"), st::with_settings(base, settings));
+    return st::run_seiche((dir / (name + ".prm")).string() + " --output " + (dir / name).string());
+  };
+
+  const auto cosine = run("cosine", "  set Type = harmonic\n  set Harmonic terms = x: " +
+                                      std::to_string(A) + ", " + std::to_string(T) +
+                                      ", 1.5707963267948966");
+  ASSERT_EQ(cosine.exit_code, 0) << cosine.output;
+  const auto out = dir / "cosine";
+  const auto probes = seiche::io::read_csv(out / "probes.csv");
+  EXPECT_EQ(probes.columns, (std::vector<std::string>{"time_s", "P1_Pa", "P2_Pa", "bottom_Pa"}));
+  EXPECT_NEAR(probes.rows.front()[probes.column("bottom_Pa")], rho * g * (d - 0.03),
+              0.1 * rho * g * (d - 0.03));
+  const auto eta = seiche::io::read_csv(out / "elevation.csv");
+  ASSERT_EQ(eta.columns, (std::vector<std::string>{"time_s", "middle_m", "right_m"}));
+  EXPECT_NEAR(eta.rows.front()[eta.column("middle_m")], d, 0.02);
+  EXPECT_NEAR(eta.rows.front()[eta.column("right_m")], d, 0.02);
+  const auto platform = seiche::io::read_csv(out / "platform.csv");
+  EXPECT_NEAR(platform.rows.front()[platform.column("x_m")], A, 1e-6);
+  const auto j = nlohmann::json::parse(st::read_text(out / "summary.json"));
+  EXPECT_EQ(j["motion_type"], "harmonic");
+  ASSERT_EQ(j["pressure_probes"].size(), 1u);
+  EXPECT_GE(j["pressure_probes"][0]["peak_Pa"].get<double>(), rho * g * (d - 0.03) * 0.9);
+  EXPECT_EQ(j["wave_gauges"][1]["name"], "right");
+
+  // A table of x = A sin(2π(t − t₀)/T) after t₀, sampled every 10 ms to beyond the end.
+  const auto table = dir / "sway.txt";
+  {
+    std::ostringstream rows;
+    rows << std::setprecision(17) << "# time x y z roll pitch yaw\n";
+    for (int k = 0; k <= 150; ++k)
+      {
+        const double t = 0.01 * k;
+        rows << t << ' ' << (t > t0 ? A * std::sin(2 * M_PI * (t - t0) / T) : 0.) << " 0 0 0 0 0\n";
+      }
+    st::write_text(table, rows.str());
+  }
+  const auto tabulated = run("table", "  set Type = table\n  set Table file = " + table.string());
+  ASSERT_EQ(tabulated.exit_code, 0) << tabulated.output;
+  const auto moved = seiche::io::read_csv(dir / "table" / "platform.csv");
+  const double t_crest = t0 + 0.25 * T; // a knot: 0.48 s
+  bool         found   = false;
+  for (const auto &row : moved.rows)
+    if (std::abs(row[moved.column("time_s")] - t_crest) < 1e-9)
+      {
+        EXPECT_NEAR(row[moved.column("x_m")], A, 1e-6);
+        found = true;
+      }
+  EXPECT_TRUE(found);
+  EXPECT_EQ(nlohmann::json::parse(st::read_text(dir / "table" / "summary.json"))["motion_type"], "table");
+
+  const std::pair<std::string, std::string> bad[] = {
+    {"  set Type = harmonic\n  set Harmonic terms = y: 0.01, 1.12, 0", "Motion/Harmonic terms"},
+    {"  set Type = harmonic\n  set Harmonic terms = x: 0.01, 0, 0", "Motion/Harmonic terms"},
+    {"  set Type = table\n  set Table file = " + (dir / "missing.txt").string(), "Motion/Table file"},
+  };
+  for (const auto &[motion, entry] : bad)
+    {
+      const auto r = run("bad", motion);
+      EXPECT_NE(r.exit_code, 0) << motion;
+      EXPECT_NE(r.output.find(entry), std::string::npos) << r.output;
+      EXPECT_FALSE(std::filesystem::exists(dir / "bad" / "summary.json")) << motion;
+    }
+  {
+    std::ostringstream rows;
+    for (int k = 0; k <= 100; ++k)
+      rows << 0.01 * k << " 0 0 0 0 0 0\n";
+    st::write_text(dir / "short.txt", rows.str());
+  }
+  const auto short_table = run("bad", "  set Type = table\n  set Table file = " + (dir / "short.txt").string());
+  EXPECT_NE(short_table.exit_code, 0);
+  EXPECT_NE(short_table.output.find("a table reaching the run's end"), std::string::npos)
+    << short_table.output;
+  for (const auto &[probes, entry] :
+       std::vector<std::pair<std::string, std::string>>{
+         {"out: 0.6, 0, 0.1", "Probes/Pressure probes"},
+         {"P1: 0.2, 0, 0.1", "Probes/Pressure probes"}})
+    {
+      const auto r = run("bad", "", {{"Pressure probes", probes}});
+      EXPECT_NE(r.exit_code, 0) << probes;
+      EXPECT_NE(r.output.find(entry), std::string::npos) << r.output;
+    }
 }

@@ -39,6 +39,9 @@ namespace seiche::rig
     std::array<mbd::Wrench, 4> wrench{};    ///< cell on jig, world axes, about the top node
     double                     tank_acceleration_x = 0;
     double                     p1 = 0, p2 = 0; ///< fluid probes (Pa); 0 in the solid run
+    /// The user's pressure probes (Pa) and wave gauges (m, tank frame), in the order of
+    /// rig::ProbeLayout's lists; empty in the solid run.
+    std::vector<double> pressures, elevations;
     /// Top plate: position (m), roll, pitch, yaw (rad); legs: lengths (m) and forces (N).
     Eigen::Vector3d       plate_position = Eigen::Vector3d::Zero();
     Eigen::Vector3d       plate_roll_pitch_yaw = Eigen::Vector3d::Zero();

@@ -13,14 +13,26 @@
 
 #include <Eigen/Geometry>
 
+#include <string>
+#include <vector>
+
 namespace seiche::rig
 {
+  /// A named measuring point in the tank frame (origin at the centre of the inner bottom face).
+  struct TankPoint
+  {
+    std::string     name;
+    Eigen::Vector3d point; ///< m; a wave gauge's z is unused, y is unused in 2-D
+  };
+
   /// The pressure probes of the reference study: P1 on the +x wall at `p1_height`, P2 on the
   /// roof `p2_offset` from the +x wall, each `inset` smoothing lengths inside the fluid (the
-  /// DBC gap; doc/validation.md §2). Tank frame.
+  /// DBC gap; doc/validation.md §2); and the user's pressure probes (placed as given) and wave
+  /// gauges (the free surface on the vertical line through the point). Tank frame.
   struct ProbeLayout
   {
     double p1_height = 0.5, p2_offset = 0.05, inset = 1.5;
+    std::vector<TankPoint> pressure_probes, wave_gauges;
     Eigen::Vector3d p1(const sph::RectangularTank &tank, double h) const
     {
       return {0.5 * tank.length - inset * h, 0., p1_height};
@@ -60,6 +72,18 @@ namespace seiche::rig
   /// The tank frame at each sampled platform offset (the tank sits at the home frame's origin).
   std::vector<sph::RigidBodyState> tank_poses(const std::vector<mbd::PoseOffset> &offsets);
 
+  /// How far and how fast a prescribed motion moves the tank, from its offsets sampled every
+  /// `sample_step` (check_motion_reachable): per world axis the largest translation plus the
+  /// rotation's sweep of the tank's half-diagonal R (|angle| R, angles as roll, pitch, yaw
+  /// norms), and the largest speed of a point of the tank, |Δtranslation|/Δt + |Δangles|/Δt R.
+  struct TankMotionReach
+  {
+    Eigen::Vector3d excursion = Eigen::Vector3d::Zero();
+    double          max_speed = 0;
+  };
+  TankMotionReach tank_motion_reach(const std::vector<mbd::PoseOffset> &offsets, double sample_step,
+                                    const sph::RectangularTank &tank);
+
   /// Checks before any work that a fluid run with these settings is valid: tank and Δx,
   /// probes inside the fluid, coupling settings, Δt_mbd ≤ T/100, the tank inside the domain
   /// at every pose. Throws std::invalid_argument saying what is wrong.
@@ -90,6 +114,7 @@ namespace seiche::rig
     std::size_t            n_particles = 0;
     unsigned long          sph_steps = 0;
     double                 max_fluid_speed = 0; ///< largest fluid particle |v| of the run, m/s
+    std::vector<double>    probe_peaks; ///< of ProbeLayout::pressure_probes, in order (Pa)
   };
 
   /// The coupled run. A fluid that stops (sph::SimulationStopped) ends the run with

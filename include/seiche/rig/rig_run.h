@@ -60,9 +60,12 @@ namespace seiche::rig
   void sample_platform(const PlatformRig &rig, const mbd::MultibodySystem &system,
                        const mbd::GeneralizedAlphaIntegrator &integrator, RigSample &s);
 
+  /// The step at which a motion is sampled for the checks before a run: min(0.01 s, T/100).
+  double motion_sample_step(const MotionSchedule &schedule);
+
   /// Check before any work that the platform reaches every pose of the motion up to the end
-  /// of the schedule (legs within their stroke), sampled every min(0.01 s, T/100); returns the
-  /// sampled offsets of the top plate from home, the poses the tank takes.
+  /// of the schedule (legs within their stroke), sampled every motion_sample_step(schedule);
+  /// returns the sampled offsets of the top plate from home, the poses the tank takes.
   std::vector<mbd::PoseOffset> check_motion_reachable(const RigParameters        &rig,
                                                       const mbd::PlatformMotion  &motion,
                                                       const MotionSchedule       &schedule);

@@ -14,6 +14,10 @@
 
 #include <deal.II/base/timer.h>
 
+#include <seiche/base/physical_constants.h>
+
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 
 namespace seiche::app
@@ -49,7 +53,7 @@ namespace seiche::app
       using dealii::Patterns::Integer;
       using dealii::Patterns::Selection;
       prm.enter_subsection("Motion");
-      prm.declare_entry("Amplitude", "0.087", Double(0), "Sway amplitude A (m).");
+      platform_scene::declare_platform_motion(prm);
       platform_scene::declare_motion_schedule(prm);
       prm.leave_subsection();
 
@@ -85,6 +89,15 @@ namespace seiche::app
       prm.declare_entry("P1 height", "0.5", Double(), "P1 on the +x wall, height (m).");
       prm.declare_entry("P2 distance from wall", "0.05", Double(), "P2 on the top wall (m).");
       prm.declare_entry("Inset", "1.5", Double(), "Probe distance inside the fluid (h).");
+      prm.declare_entry("Pressure probes", "", named_values_pattern(3, 3),
+                        "More pressure probes, in probes.csv as NAME_Pa after P1 and P2: "
+                        "'NAME: x, y, z; ...', tank-frame points (m; origin at the centre of "
+                        "the inner bottom face; y unused in 2-D), placed as given (put them "
+                        "the DBC gap, Inset h, inside the fluid).");
+      prm.declare_entry("Wave gauges", "", named_values_pattern(1, 2),
+                        "Wave gauges, in elevation.csv as NAME_m (tank-frame elevation): "
+                        "'NAME: x; ...' or 'NAME: x, y; ...' (3-D), the free surface on the "
+                        "vertical line through that tank-frame point.");
       prm.leave_subsection();
 
       sph_scene::declare_fluid_parameters(prm);
@@ -124,12 +137,14 @@ namespace seiche::app
       s.dim                    = dim;
       rig::FluidRunSettings &c = s.settings;
       prm.enter_subsection("Motion");
-      s.amplitude      = prm.get_double("Amplitude");
-      c.rig.schedule   = platform_scene::parse_motion_schedule(prm);
+      c.rig.schedule = platform_scene::parse_motion_schedule(prm);
+      const platform_scene::PlatformMotionInput motion =
+        platform_scene::parse_platform_motion(prm, context, c.rig.schedule, dim == 2);
       prm.leave_subsection();
-      c.rig.motion = std::make_shared<mbd::HarmonicMotion>(
-        std::vector<mbd::HarmonicMotion::Term>{{0, s.amplitude, c.rig.schedule.period, 0.0}},
-        c.rig.schedule.rest, c.rig.schedule.ramp_periods * c.rig.schedule.period);
+      c.rig.motion         = motion.motion;
+      s.amplitude          = motion.amplitude;
+      s.motion_type        = motion.type;
+      s.motion_description = motion.description;
 
       c.rig.rig.platform = platform_scene::parse_platform_parameters(prm);
       prm.enter_subsection("Rig");
@@ -171,10 +186,41 @@ namespace seiche::app
       c.probes.p1_height = prm.get_double("P1 height");
       c.probes.p2_offset = prm.get_double("P2 distance from wall");
       c.probes.inset     = prm.get_double("Inset");
+      const auto probe_items = get_named_numbers(prm, "Probes/Pressure probes", 3, 3);
+      const auto gauge_items = get_named_numbers(prm, "Probes/Wave gauges", 1, 2);
       prm.leave_subsection();
+      std::vector<std::string> names = {"P1", "P2"};
+      const auto check_name = [&](const std::string &name, const std::string &path) {
+        require(std::find(names.begin(), names.end(), name) == names.end(), path,
+                "a name not used by another probe or gauge ('" + name + "')");
+        names.push_back(name);
+      };
+      for (const auto &[name, v] : probe_items)
+        {
+          check_name(name, "Probes/Pressure probes");
+          c.probes.pressure_probes.push_back({name, Eigen::Vector3d(v[0], dim == 3 ? v[1] : 0., v[2])});
+        }
+      for (const auto &[name, v] : gauge_items)
+        {
+          check_name(name, "Probes/Wave gauges");
+          c.probes.wave_gauges.push_back(
+            {name, Eigen::Vector3d(v[0], v.size() > 1 && dim == 3 ? v[1] : 0., 0.)});
+        }
 
-      c.fluid = sph_scene::parse_fluid_parameters(
-        prm, c.depth(), sph_scene::sway_fluid_speed(s.amplitude, c.rig.schedule.period, c.depth()));
+      // The motion must be reachable before anything is sized by it: the fluid domain takes
+      // the tank's excursion, the sound speed the fastest flow the motion can drive (the
+      // sway's formula for the paper's sway; else the tank's fastest point plus the long-wave
+      // celerity).
+      const auto offsets = rig::check_motion_reachable(c.rig.rig, *c.rig.motion, c.rig.schedule);
+      const rig::TankMotionReach reach =
+        rig::tank_motion_reach(offsets, rig::motion_sample_step(c.rig.schedule), c.tank);
+      const Eigen::Vector3d excursion =
+        motion.type == "sway" ? Eigen::Vector3d(s.amplitude, 0, 0) : reach.excursion;
+      const double fluid_speed =
+        motion.type == "sway" ?
+          sph_scene::sway_fluid_speed(s.amplitude, c.rig.schedule.period, c.depth()) :
+          reach.max_speed + std::sqrt(physical_constants::gravity * c.depth());
+      c.fluid = sph_scene::parse_fluid_parameters(prm, c.depth(), fluid_speed);
       if (dim == 2)
         c.fluid.breadth = c.tank.breadth;
       const sph_scene::OutputSettings sph_output = sph_scene::parse_output_parameters(prm);
@@ -196,12 +242,11 @@ namespace seiche::app
       prm.leave_subsection();
       band.validate();
 
-      // The motion must be reachable, and this run and every companion valid with the tank
-      // inside the fluid domain at every pose, before any work is done.
-      const auto poses =
-        rig::tank_poses(rig::check_motion_reachable(c.rig.rig, *c.rig.motion, c.rig.schedule));
+      // This run and every companion must be valid with the tank inside the fluid domain at
+      // every pose before any work is done.
+      const auto poses = rig::tank_poses(offsets);
       if (domain == "auto")
-        c.domain = rig::shared_fluid_domain<dim>(c, band, Eigen::Vector3d(s.amplitude, 0, 0));
+        c.domain = rig::shared_fluid_domain<dim>(c, band, excursion);
       else
         {
           const std::vector<double> v = parse_numbers(domain, "Coupling/Fluid domain", 6, 6);
@@ -236,7 +281,8 @@ namespace seiche::app
       s.settings.rig.rig.structural_damping = frozen.rig.structural_damping;
       s.rig_modes = rig::modal_analysis(frozen.rig, frozen.motion);
       {
-        platform_scene::FluidFilesWriter<dim> files(out, output, true, particle_interval);
+        platform_scene::FluidFilesWriter<dim> files(out, output, true, particle_interval,
+                                                    s.settings.probes);
         s.fluid = rig::run_fluid<dim>(s.settings, &files);
       }
       const sph::ExcludedParticles &x = s.fluid.excluded;

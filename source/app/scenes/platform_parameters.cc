@@ -3,6 +3,7 @@
 #include <seiche/app/scenes.h>
 #include <seiche/io/superelement_file.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -317,6 +318,91 @@ namespace seiche::app::platform_scene
             "0 or a duration longer than one period");
     if (criteria.design_stress == rig::DesignStressRule::gumbel)
       require(schedule.n_periods >= 3, "Motion/Periods", "at least 3 periods for Design stress = gumbel");
+  }
+
+  void declare_platform_motion(dealii::ParameterHandler &prm)
+  {
+    using dealii::Patterns::Anything;
+    using dealii::Patterns::Double;
+    using dealii::Patterns::Selection;
+    prm.declare_entry("Type", "sway", Selection("sway|harmonic|table"),
+                      "sway: x = A sin(2π(t − t₀)/T) (the paper's); harmonic: sums of sines "
+                      "of any of the six motions, each with its phase; table: a file of poses.");
+    prm.declare_entry("Amplitude", "0.087", Double(0), "Type = sway: amplitude A (m).");
+    prm.declare_entry("Harmonic terms", "", Anything(),
+                      "Type = harmonic: 'dof: amplitude, period, phase' items separated by "
+                      "';', dof one of x y z (m) roll pitch yaw (rad), phase in rad; the ramp "
+                      "is Ramp periods (0: none, a term then holds A sin(phase) until t₀).");
+    prm.declare_entry("Table file", "", Anything(),
+                      "Type = table: rows 'time x y z roll pitch yaw' (s, m, rad), relative "
+                      "to this file's folder; interpolated with continuous velocity and "
+                      "acceleration (README.md, Motion tables).");
+  }
+
+  PlatformMotionInput parse_platform_motion(dealii::ParameterHandler &prm, const RunContext &context,
+                                            const rig::MotionSchedule &schedule, const bool slice_2d)
+  {
+    const std::vector<std::string> dofs = {"x", "y", "z", "roll", "pitch", "yaw"};
+    // A 2-D slice of the tank lies in the x–z plane: it can translate in x and z and pitch.
+    const auto in_slice = [](const unsigned dof) { return dof == 0 || dof == 2 || dof == 4; };
+    PlatformMotionInput m;
+    m.type = prm.get("Type");
+    if (m.type == "table")
+      {
+        const std::string file = prm.get("Table file");
+        require(!file.empty(), "Motion/Table file", "a file for Type = table");
+        std::shared_ptr<const mbd::TabulatedMotion> table;
+        try
+          {
+            table = std::make_shared<mbd::TabulatedMotion>(context.resolve(file));
+          }
+        catch (const std::invalid_argument &e)
+          {
+            throw ParameterError::problem("Motion/Table file",
+                                          std::string("Motion/Table file: ") + e.what());
+          }
+        require(table->table().end_time() >= schedule.end_time(), "Motion/Table file",
+                "a table reaching the run's end, " + std::to_string(schedule.end_time()) +
+                  " s (it ends at " + std::to_string(table->table().end_time()) + " s)");
+        const MotionTable::Vector6 largest = table->table().max_abs_value();
+        for (unsigned dof = 0; dof < 6; ++dof)
+          require(!slice_2d || in_slice(dof) || largest[dof] == 0, "Motion/Table file",
+                  "a table moving the 2-D slice in x, z and pitch only (" + dofs[dof] +
+                    " not 0)");
+        m.motion      = table;
+        m.description = "'table' " + context.resolve(file).string();
+        return m;
+      }
+    std::vector<mbd::HarmonicMotion::Term> terms;
+    if (m.type == "sway")
+      {
+        m.amplitude   = prm.get_double("Amplitude");
+        terms         = {{0, m.amplitude, schedule.period, 0.0}};
+        m.description = "'sway'";
+      }
+    else
+      {
+        for (const auto &[name, values] :
+             parse_named_lists(prm.get("Harmonic terms"), "Motion/Harmonic terms"))
+          {
+            const auto it = std::find(dofs.begin(), dofs.end(), name);
+            require(it != dofs.end(), "Motion/Harmonic terms",
+                    "dof names x y z roll pitch yaw, not '" + name + "'");
+            const auto dof = static_cast<unsigned>(it - dofs.begin());
+            require(!slice_2d || in_slice(dof), "Motion/Harmonic terms",
+                    "terms in x, z and pitch only for the 2-D slice, not '" + name + "'");
+            require(values.size() == 3, "Motion/Harmonic terms", "'" + name + ": amplitude, period, phase'");
+            const std::vector<double> v = parse_numbers(values[0] + "," + values[1] + "," + values[2],
+                                                        "Motion/Harmonic terms", 3, 3);
+            require(v[1] > 0, "Motion/Harmonic terms", "periods > 0");
+            terms.push_back({dof, v[0], v[1], v[2]});
+          }
+        require(!terms.empty(), "Motion/Harmonic terms", "at least one term");
+        m.description = "'harmonic' " + prm.get("Harmonic terms");
+      }
+    m.motion = std::make_shared<mbd::HarmonicMotion>(terms, schedule.rest,
+                                                     schedule.ramp_periods * schedule.period);
+    return m;
   }
 
   void declare_platform_parameters(dealii::ParameterHandler &prm)

@@ -7,6 +7,7 @@
 #include <seiche/app/parameter_parsing.h>
 #include <seiche/app/scene.h>
 #include <seiche/io/superelement_data.h>
+#include <seiche/mbd/platform_motion.h>
 #include <seiche/reduction/superelement_cache.h>
 #include <seiche/rig/platform_rig.h>
 #include <seiche/rig/rig_assessment.h>
@@ -31,6 +32,22 @@ namespace seiche::app::platform_scene
   /// Inside subsection `Motion`: period, rest, ramp and periods; each scene adds its motion.
   void                declare_motion_schedule(dealii::ParameterHandler &prm);
   rig::MotionSchedule parse_motion_schedule(dealii::ParameterHandler &prm);
+
+  /// The platform's prescribed motion, read from subsection `Motion`.
+  struct PlatformMotionInput
+  {
+    std::shared_ptr<const mbd::PlatformMotion> motion;
+    std::string type;        ///< sway, harmonic or table
+    std::string description; ///< for the report: the type and its terms or file
+    double      amplitude = 0; ///< Type = sway: A (m)
+  };
+  /// Inside subsection `Motion`: Type (sway, harmonic, table), Amplitude, Harmonic terms and
+  /// Table file.
+  void declare_platform_motion(dealii::ParameterHandler &prm);
+  /// The motion of those entries; `slice_2d`: a 2-D fluid slice, which moves in x, z and
+  /// pitch only, so any other motion is refused. A table must cover the schedule's end time.
+  PlatformMotionInput parse_platform_motion(dealii::ParameterHandler &prm, const RunContext &context,
+                                            const rig::MotionSchedule &schedule, bool slice_2d = false);
 
   /// Subsection `Platform`: joint circles, home height, leg stroke, masses.
   void                           declare_platform_parameters(dealii::ParameterHandler &prm);

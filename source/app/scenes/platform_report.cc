@@ -411,6 +411,21 @@ namespace seiche::app::platform_scene
     j["wall_time_s"]             = s.wall_time;
     j["motion_start_s"]          = motion.rest;
     j["period_s"]                = motion.period;
+    j["motion_type"]             = s.motion_type;
+    j["motion_description"]      = s.motion_description;
+    j["motion_amplitude_m"]      = s.motion_type == "sway" ? json(s.amplitude) : json(nullptr);
+    json probe_list = json::array(), gauge_list = json::array();
+    for (std::size_t k = 0; k < c.probes.pressure_probes.size(); ++k)
+      {
+        const rig::TankPoint &p = c.probes.pressure_probes[k];
+        probe_list.push_back({{"name", p.name},
+                              {"position_m", {p.point.x(), p.point.y(), p.point.z()}},
+                              {"peak_Pa", fluid.probe_peaks[k]}});
+      }
+    for (const rig::TankPoint &g : c.probes.wave_gauges)
+      gauge_list.push_back({{"name", g.name}, {"position_m", {g.point.x(), g.point.y(), 0.}}});
+    j["pressure_probes"]         = probe_list;
+    j["wave_gauges"]             = gauge_list;
     j["stress_model"] = s.superelement ? "superelement hot spots" : "rigid cells, influence factors";
     j["superelement_source"] = s.superelement ? json(s.superelement_provenance) : json(nullptr);
     io::MarkdownReport period_report;
@@ -430,9 +445,10 @@ namespace seiche::app::platform_scene
                                           format_number(v.safety_factor_with_band) :
                                         std::string("; no uncertainty band computed")) +
                      ". The tank of water (fill " + format_number(c.fill_ratio) + ", " +
-                     format_number(fluid.fluid_mass) + " kg) sways with A = " +
-                     format_number(s.amplitude) + " m, T = " + format_number(motion.period) +
-                     " s after " + format_number(motion.rest) + " s at rest and a " +
+                     format_number(fluid.fluid_mass) + " kg) " +
+                     (s.motion_type == "sway" ? "sways with A = " + format_number(s.amplitude) + " m" :
+                                                "moves with the motion " + s.motion_description) +
+                     ", T = " + format_number(motion.period) + " s after " + format_number(motion.rest) + " s at rest and a " +
                      format_number(motion.ramp_periods) + "-period C² ramp. Coupling: " +
                      j["coupling_scheme"].get<std::string>() + ", Δt_mbd = " +
                      format_number(c.coupling.multibody_time_step) + " s, window " +

@@ -34,7 +34,9 @@ namespace seiche::app::platform_scene
   {
     int                           dim = 2;
     rig::FluidRunSettings         settings;
-    double                        amplitude = 0;
+    double                        amplitude = 0;        ///< Motion/Type = sway: A (m)
+    std::string                   motion_type = "sway"; ///< sway, harmonic or table
+    std::string                   motion_description;   ///< the type and its terms or file
     rig::AssessmentCriteria       criteria;
     bool                          superelement = false;
     std::string                   superelement_provenance; ///< reused or built, and where

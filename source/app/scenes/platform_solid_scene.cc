@@ -11,8 +11,6 @@
 
 #include <deal.II/base/timer.h>
 
-#include <algorithm>
-
 namespace seiche::app
 {
   namespace
@@ -35,22 +33,10 @@ namespace seiche::app
 
     void PlatformSolidScene::declare_parameters(dealii::ParameterHandler &prm) const
     {
-      using dealii::Patterns::Anything;
       using dealii::Patterns::Double;
-      using dealii::Patterns::Selection;
       prm.enter_subsection("Motion");
-      prm.declare_entry("Type", "sway", Selection("sway|harmonic|table"),
-                        "sway: x = A sin(2π(t − t₀)/T) (the paper's); harmonic: sums of sines "
-                        "of any of the six motions; table: a file of poses.");
-      prm.declare_entry("Amplitude", "0.087", Double(0), "Sway amplitude A (m).");
+      platform_scene::declare_platform_motion(prm);
       platform_scene::declare_motion_schedule(prm);
-      prm.declare_entry("Harmonic terms", "", Anything(),
-                        "Type = harmonic: 'dof: amplitude, period, phase' items separated by "
-                        "';', dof one of x y z (m) roll pitch yaw (rad), phase in rad.");
-      prm.declare_entry("Table file", "", Anything(),
-                        "Type = table: rows 'time x y z roll pitch yaw' (s, m, rad), relative "
-                        "to this file's folder; interpolated with continuous velocity and "
-                        "acceleration (README.md, Motion tables).");
       prm.leave_subsection();
 
       platform_scene::declare_platform_parameters(prm);
@@ -71,58 +57,16 @@ namespace seiche::app
       prm.leave_subsection();
     }
 
-    /// The motion of subsection `Motion`: the paper's sway, sums of sines, or a table.
-    std::shared_ptr<const mbd::PlatformMotion> parse_motion(dealii::ParameterHandler &prm,
-                                                            const RunContext         &context,
-                                                            const rig::MotionSchedule &schedule,
-                                                            std::string &description)
-    {
-      const std::string type = prm.get("Type");
-      description            = "'" + type + "'";
-      if (type == "table")
-        {
-          require(!prm.get("Table file").empty(), "Motion/Table file", "a file for Type = table");
-          try
-            {
-              return std::make_shared<mbd::TabulatedMotion>(context.resolve(prm.get("Table file")));
-            }
-          catch (const std::invalid_argument &e)
-            {
-              throw ParameterError::problem("Motion/Table file",
-                                            std::string("Motion/Table file: ") + e.what());
-            }
-        }
-      std::vector<mbd::HarmonicMotion::Term> terms;
-      if (type == "sway")
-        terms = {{0, prm.get_double("Amplitude"), schedule.period, 0.0}};
-      else
-        {
-          const std::vector<std::string> dofs = {"x", "y", "z", "roll", "pitch", "yaw"};
-          for (const auto &[name, values] :
-               parse_named_lists(prm.get("Harmonic terms"), "Motion/Harmonic terms"))
-            {
-              const auto it = std::find(dofs.begin(), dofs.end(), name);
-              require(it != dofs.end(), "Motion/Harmonic terms",
-                      "dof names x y z roll pitch yaw, not '" + name + "'");
-              require(values.size() == 3, "Motion/Harmonic terms", "'" + name + ": amplitude, period, phase'");
-              const std::vector<double> v = parse_numbers(values[0] + "," + values[1] + "," + values[2],
-                                                          "Motion/Harmonic terms", 3, 3);
-              require(v[1] > 0, "Motion/Harmonic terms", "periods > 0");
-              terms.push_back({static_cast<unsigned>(it - dofs.begin()), v[0], v[1], v[2]});
-            }
-          require(!terms.empty(), "Motion/Harmonic terms", "at least one term");
-        }
-      return std::make_shared<mbd::HarmonicMotion>(terms, schedule.rest,
-                                                   schedule.ramp_periods * schedule.period);
-    }
-
     void PlatformSolidScene::parse_parameters(dealii::ParameterHandler &prm, const RunContext &context)
     {
       platform_scene::SolidStudy s;
       rig::RigRunSettings       &r = s.settings;
       prm.enter_subsection("Motion");
       r.schedule = platform_scene::parse_motion_schedule(prm);
-      r.motion   = parse_motion(prm, context, r.schedule, s.motion_description);
+      const platform_scene::PlatformMotionInput motion =
+        platform_scene::parse_platform_motion(prm, context, r.schedule);
+      r.motion             = motion.motion;
+      s.motion_description = motion.description;
       prm.leave_subsection();
 
       r.rig.platform = platform_scene::parse_platform_parameters(prm);

@@ -30,6 +30,14 @@ namespace seiche::app::platform_scene
       return columns;
     }
 
+    std::vector<std::string> probe_columns(const rig::ProbeLayout &probes)
+    {
+      std::vector<std::string> columns = {"time_s", "P1_Pa", "P2_Pa"};
+      for (const rig::TankPoint &p : probes.pressure_probes)
+        columns.push_back(p.name + "_Pa");
+      return columns;
+    }
+
     std::vector<std::string> platform_columns()
     {
       std::vector<std::string> columns = {"time_s", "x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"};
@@ -138,17 +146,24 @@ namespace seiche::app::platform_scene
   template <int dim>
   FluidFilesWriter<dim>::FluidFilesWriter(const std::filesystem::path &out,
                                           const RigOutputSettings &settings, const bool with_stress,
-                                          const double particle_interval)
+                                          const double particle_interval, const rig::ProbeLayout &probes)
     : out(out)
     , rig_files(out, settings, with_stress)
     , probe_interval(settings.series_interval)
     , particle_interval(particle_interval)
-    , probes_csv(out / "probes.csv", {"time_s", "P1_Pa", "P2_Pa"})
+    , probes_csv(out / "probes.csv", probe_columns(probes))
     , force_csv(out / "tank_force.csv", {"time_s", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"})
     , coupling_csv(out / "coupling.csv", {"time_s", "iterations", "residual", "applied_Fx_N",
                                           "applied_Fz_N", "applied_My_Nm"})
     , next_particles(particle_interval)
   {
+    if (!probes.wave_gauges.empty())
+      {
+        std::vector<std::string> columns = {"time_s"};
+        for (const rig::TankPoint &g : probes.wave_gauges)
+          columns.push_back(g.name + "_m");
+        elevation_csv = std::make_unique<io::CsvWriter>(out / "elevation.csv", columns);
+      }
     if (particle_interval > 0)
       {
         std::filesystem::create_directories(out / "particles");
@@ -163,7 +178,15 @@ namespace seiche::app::platform_scene
     if (s.t < next_probe - 1e-9)
       return;
     next_probe += probe_interval;
-    probes_csv.add_row({s.t, s.p1, s.p2});
+    std::vector<double> row = {s.t, s.p1, s.p2};
+    row.insert(row.end(), s.pressures.begin(), s.pressures.end());
+    probes_csv.add_row(row);
+    if (elevation_csv)
+      {
+        std::vector<double> eta = {s.t};
+        eta.insert(eta.end(), s.elevations.begin(), s.elevations.end());
+        elevation_csv->add_row(eta);
+      }
   }
 
   template <int dim>
@@ -195,6 +218,8 @@ namespace seiche::app::platform_scene
   {
     rig_files.finish();
     probes_csv.flush();
+    if (elevation_csv)
+      elevation_csv->flush();
     force_csv.flush();
     coupling_csv.flush();
   }

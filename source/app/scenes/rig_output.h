@@ -46,9 +46,11 @@ namespace seiche::app::platform_scene
   class FluidFilesWriter : public rig::FluidObserver<dim>
   {
   public:
-    /// `particle_interval`: particle VTU files every ... s (0: none).
+    /// `particle_interval`: particle VTU files every ... s (0: none). The user's probes of
+    /// `probes` get their columns in probes.csv (NAME_Pa after P1 and P2) and, where there are
+    /// wave gauges, elevation.csv (NAME_m).
     FluidFilesWriter(const std::filesystem::path &out, const RigOutputSettings &settings,
-                     bool with_stress, double particle_interval);
+                     bool with_stress, double particle_interval, const rig::ProbeLayout &probes);
     void sample(const rig::RigSample &s) override;
     void state(double t, const mbd::MultibodySystem &system) override;
     void window(const coupling::WindowReport &w, const sph::WeaklyCompressibleSPH<dim> &fluid) override;
@@ -59,6 +61,7 @@ namespace seiche::app::platform_scene
     RigFilesWriter                     rig_files;
     double                             probe_interval, particle_interval;
     io::CsvWriter                      probes_csv, force_csv, coupling_csv;
+    std::unique_ptr<io::CsvWriter>     elevation_csv;
     std::unique_ptr<io::PvdCollection> particles_pvd;
     double                             next_probe = 0, next_particles = 0;
     unsigned                           particle_count = 0;
