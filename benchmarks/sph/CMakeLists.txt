@@ -4,9 +4,10 @@
 #   ./sph_stability_sweep [csv] [sway periods]    CFL, c0, alpha sweeps; long resonant sway
 #   ./sph_pair_precision [csv], ./sph_pair_precision_double [csv]   float against double pairs
 #   ./sph_free_sloshing_period [csv] [t] [dx:a0]  free mode-1 period against dx and amplitude
+#   ./sph_time_step_accuracy [csv] [cfl ...]      accuracy and time to solution against CFL
 #   ./sloshing_convergence.py seiche out dx...    resonant sway P1 / force against dx, run time
 foreach(program sph_throughput sph_dam_break_convergence sph_stability_sweep sph_pair_precision
-    sph_free_sloshing_period)
+    sph_free_sloshing_period sph_time_step_accuracy)
   add_executable(${program} ${program}.cc)
   target_link_libraries(${program} PRIVATE seiche_sph seiche_io)
   # The published references the tests use (tests/sph/sph_references.h).

@@ -94,9 +94,9 @@ namespace seiche::rig
     c.tank.require_inside(c.probes.p1(c.tank, h), "probe P1 (Probes/P1 height, Probes/Inset)", dim);
     c.tank.require_inside(c.probes.p2(c.tank, h),
                           "probe P2 (Probes/P2 distance from wall, Probes/Inset)", dim);
-    for (const TankPoint &p : c.probes.pressure_probes)
+    for (const sph::TankPoint &p : c.probes.pressure_probes)
       c.tank.require_inside(p.point, "probe " + p.name + " (Probes/Pressure probes)", dim);
-    for (const TankPoint &g : c.probes.wave_gauges)
+    for (const sph::TankPoint &g : c.probes.wave_gauges)
       c.tank.require_inside(Eigen::Vector3d(g.point.x(), g.point.y(), 0.5 * c.tank.height),
                             "wave gauge " + g.name + " (Probes/Wave gauges)", dim);
     c.coupling.validate();
@@ -140,9 +140,9 @@ namespace seiche::rig
       probe2(sph::from_3d<dim>(c.probes.p2(c.tank, h)), int(wall));
     std::vector<sph::PressureProbe<dim>>  probes;
     std::vector<sph::ElevationProbe<dim>> gauges;
-    for (const TankPoint &p : c.probes.pressure_probes)
+    for (const sph::TankPoint &p : c.probes.pressure_probes)
       probes.emplace_back(sph::from_3d<dim>(p.point), int(wall));
-    for (const TankPoint &g : c.probes.wave_gauges)
+    for (const sph::TankPoint &g : c.probes.wave_gauges)
       gauges.emplace_back(sph::from_3d<dim>(Eigen::Vector3d(g.point.x(), g.point.y(), 0.)),
                           c.tank.height, int(wall));
     std::vector<double> probe_peaks(probes.size(), 0.);

@@ -12,6 +12,7 @@
 //    (Faltinsen and Timokha 2009).
 #include <seiche/base/physical_constants.h>
 #include <seiche/sph/kernels.h>
+#include <seiche/sph/linear_sloshing.h>
 #include <seiche/sph/prescribed_sway.h>
 #include <seiche/sph/probes.h>
 
@@ -28,22 +29,8 @@ namespace
 {
   constexpr double L = 0.874, H = 0.535, d = 0.75 * 0.535, B = 0.07, g = seiche::physical_constants::gravity;
 
-  FluidParameters reference_fluid(const double dx)
-  {
-    FluidParameters prm;
-    prm.particle_spacing = dx;
-    prm.speed_of_sound   = 10. * std::sqrt(g * d);
-    prm.breadth          = B;
-    return prm;
-  }
-
-  RectangularTank reference_tank()
-  {
-    RectangularTank tank;
-    tank.length = L;
-    tank.height = H;
-    return tank;
-  }
+  using test_support::reference_tank;
+  const auto reference_fluid = test_support::reference_tank_fluid;
 } // namespace
 
 TEST(Sloshing, FreePeriodOfModeOne)
@@ -74,7 +61,7 @@ TEST(Sloshing, FreePeriodOfModeOne)
     for (std::size_t i = 0; i < t.size(); ++i)
       series << t[i] << "," << eta[i] << "\n";
   }
-  const double T1     = 2. * pi / std::sqrt(g * k1 * std::tanh(k1 * d));
+  const double T1     = 2. * pi / linear_sloshing_frequency(1, L, d);
   std::cout << "free sloshing period " << period << " s, linear theory " << T1 << " s\n";
   EXPECT_NEAR(T1, 1.1190, 1e-3);
   EXPECT_NEAR(period, T1, 0.03 * T1);
@@ -90,9 +77,8 @@ TEST(Sloshing, SmallForcedSwayForceAmplitude)
   sph->body(0).set_prescribed_motion([sway](const double time) { return sway.state(time); });
   sph->initialize(0.);
 
-  // Least-squares fit, after the ramp, of Fx = a sin ω(t−t0) + b cos ω(t−t0) plus the free
-  // mode-1 oscillation the start leaves (ω1, weakly damped) and a constant.
-  const double k1 = pi / L, w1 = std::sqrt(g * k1 * std::tanh(k1 * d));
+  // The forcing harmonic after the ramp, beside the free mode-1 oscillation the start leaves.
+  const double w1    = linear_sloshing_frequency(1, L, d);
   const double t_fit = t0 + T, t_end = t0 + 3. * T, dt = 0.01;
   std::vector<double> t, fx;
   sph->advance_to(t_fit);
@@ -103,24 +89,9 @@ TEST(Sloshing, SmallForcedSwayForceAmplitude)
       t.push_back(time - 0.5 * dt);
       fx.push_back(sph->averaged_wrench(0).force[0]);
     }
-  Eigen::MatrixXd M(t.size(), 5);
-  Eigen::VectorXd y(t.size());
-  for (std::size_t i = 0; i < t.size(); ++i)
-    {
-      const double s = t[i] - t0;
-      M.row(i) << std::sin(w * s), std::cos(w * s), std::sin(w1 * s), std::cos(w1 * s), 1.;
-      y[i] = fx[i];
-    }
-  const Eigen::VectorXd c         = M.colPivHouseholderQr().solve(y);
-  const double          amplitude = std::hypot(c[0], c[1]);
+  const double amplitude = references::forced_harmonic_amplitude(t, fx, t0, w, w1);
 
-  // Linear theory: F = m A ω² [1 + Σ_{n odd} (m_n/m) ω²/(ω_n² − ω²)], m_n/m = 8 tanh(k_n d)/((nπ)² k_n d).
-  double bracket = 1.;
-  for (int n = 1; n < 200; n += 2)
-    {
-      const double kn = n * pi / L, wn2 = g * kn * std::tanh(kn * d);
-      bracket += 8. * std::tanh(kn * d) / (std::pow(n * pi, 2) * kn * d) * w * w / (wn2 - w * w);
-    }
+  const double bracket = sway_force_amplification(L, d, w);
   EXPECT_NEAR(bracket, 1.082, 2e-3);
   const double m         = 1000. * L * B * d;
   const double reference = bracket * m * A * w * w;

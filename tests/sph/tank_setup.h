@@ -1,14 +1,39 @@
 // Shared by the SPH tests: a fluid in a fixed or moving rectangular tank, ready to run.
 #pragma once
 
+#include <seiche/base/physical_constants.h>
 #include <seiche/sph/tank_particles.h>
 #include <seiche/sph/weakly_compressible_sph.h>
 
+#include <cmath>
 #include <functional>
 #include <memory>
 
 namespace seiche::sph::test_support
 {
+  /// The reference study's tank (doc/reference_study.md): 0.874 m long, 0.535 m high, a 2-D
+  /// slice 0.07 m broad, filled to 75 %.
+  constexpr double reference_length = 0.874, reference_height = 0.535,
+                   reference_depth = 0.75 * 0.535, reference_breadth = 0.07;
+
+  inline RectangularTank reference_tank()
+  {
+    RectangularTank tank;
+    tank.length = reference_length;
+    tank.height = reference_height;
+    return tank;
+  }
+
+  /// Water in the reference tank's 2-D slice at spacing dx, c0 = 10 √(g d).
+  inline FluidParameters reference_tank_fluid(const double dx)
+  {
+    FluidParameters prm;
+    prm.particle_spacing = dx;
+    prm.speed_of_sound   = 10. * std::sqrt(physical_constants::gravity * reference_depth);
+    prm.breadth          = reference_breadth;
+    return prm;
+  }
+
   template <int dim>
   std::unique_ptr<WeaklyCompressibleSPH<dim>>
   make_tank_simulation(const FluidParameters &prm, const RectangularTank &tank,

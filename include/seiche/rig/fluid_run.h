@@ -8,6 +8,7 @@
 #include <seiche/coupling/coupling_settings.h>
 #include <seiche/rig/rig_run.h>
 #include <seiche/sph/fluid_parameters.h>
+#include <seiche/sph/probes.h>
 #include <seiche/sph/tank_particles.h>
 #include <seiche/sph/weakly_compressible_sph.h>
 
@@ -18,13 +19,6 @@
 
 namespace seiche::rig
 {
-  /// A named measuring point in the tank frame (origin at the centre of the inner bottom face).
-  struct TankPoint
-  {
-    std::string     name;
-    Eigen::Vector3d point; ///< m; a wave gauge's z is unused, y is unused in 2-D
-  };
-
   /// The pressure probes of the reference study: P1 on the +x wall at `p1_height`, P2 on the
   /// roof `p2_offset` from the +x wall, each `inset` smoothing lengths inside the fluid (the
   /// DBC gap; doc/validation.md §2); and the user's pressure probes (placed as given) and wave
@@ -32,7 +26,7 @@ namespace seiche::rig
   struct ProbeLayout
   {
     double p1_height = 0.5, p2_offset = 0.05, inset = 1.5;
-    std::vector<TankPoint> pressure_probes, wave_gauges;
+    std::vector<sph::TankPoint> pressure_probes, wave_gauges;
     Eigen::Vector3d p1(const sph::RectangularTank &tank, double h) const
     {
       return {0.5 * tank.length - inset * h, 0., p1_height};

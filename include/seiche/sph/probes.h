@@ -5,10 +5,18 @@
 
 #include <seiche/sph/weakly_compressible_sph.h>
 
+#include <string>
 #include <vector>
 
 namespace seiche::sph
 {
+  /// A named measuring point in a tank's frame (origin at the centre of the inner bottom face).
+  struct TankPoint
+  {
+    std::string     name;
+    Eigen::Vector3d point; ///< m; a wave gauge's z is unused, y is unused in 2-D
+  };
+
   /// Pressure at a point: the Shepard-normalised kernel interpolation over the fluid
   /// particles, Σ p_j W_j V_j / Σ W_j V_j; 0 Pa when no fluid particle is within the support.
   template <int dim>

@@ -89,15 +89,7 @@ namespace seiche::app
       prm.declare_entry("P1 height", "0.5", Double(), "P1 on the +x wall, height (m).");
       prm.declare_entry("P2 distance from wall", "0.05", Double(), "P2 on the top wall (m).");
       prm.declare_entry("Inset", "1.5", Double(), "Probe distance inside the fluid (h).");
-      prm.declare_entry("Pressure probes", "", named_values_pattern(3, 3),
-                        "More pressure probes, in probes.csv as NAME_Pa after P1 and P2: "
-                        "'NAME: x, y, z; ...', tank-frame points (m; origin at the centre of "
-                        "the inner bottom face; y unused in 2-D), placed as given (put them "
-                        "the DBC gap, Inset h, inside the fluid).");
-      prm.declare_entry("Wave gauges", "", named_values_pattern(1, 2),
-                        "Wave gauges, in elevation.csv as NAME_m (tank-frame elevation): "
-                        "'NAME: x; ...' or 'NAME: x, y; ...' (3-D), the free surface on the "
-                        "vertical line through that tank-frame point.");
+      sph_scene::declare_probe_lists(prm);
       prm.leave_subsection();
 
       sph_scene::declare_fluid_parameters(prm);
@@ -186,26 +178,10 @@ namespace seiche::app
       c.probes.p1_height = prm.get_double("P1 height");
       c.probes.p2_offset = prm.get_double("P2 distance from wall");
       c.probes.inset     = prm.get_double("Inset");
-      const auto probe_items = get_named_numbers(prm, "Probes/Pressure probes", 3, 3);
-      const auto gauge_items = get_named_numbers(prm, "Probes/Wave gauges", 1, 2);
+      const sph_scene::ProbeLists lists = sph_scene::parse_probe_lists(prm, dim, {"P1", "P2"}, {});
       prm.leave_subsection();
-      std::vector<std::string> names = {"P1", "P2"};
-      const auto check_name = [&](const std::string &name, const std::string &path) {
-        require(std::find(names.begin(), names.end(), name) == names.end(), path,
-                "a name not used by another probe or gauge ('" + name + "')");
-        names.push_back(name);
-      };
-      for (const auto &[name, v] : probe_items)
-        {
-          check_name(name, "Probes/Pressure probes");
-          c.probes.pressure_probes.push_back({name, Eigen::Vector3d(v[0], dim == 3 ? v[1] : 0., v[2])});
-        }
-      for (const auto &[name, v] : gauge_items)
-        {
-          check_name(name, "Probes/Wave gauges");
-          c.probes.wave_gauges.push_back(
-            {name, Eigen::Vector3d(v[0], v.size() > 1 && dim == 3 ? v[1] : 0., 0.)});
-        }
+      c.probes.pressure_probes = lists.pressure_probes;
+      c.probes.wave_gauges     = lists.wave_gauges;
 
       // The motion must be reachable before anything is sized by it: the fluid domain takes
       // the tank's excursion, the sound speed the fastest flow the motion can drive (the

@@ -417,12 +417,12 @@ namespace seiche::app::platform_scene
     json probe_list = json::array(), gauge_list = json::array();
     for (std::size_t k = 0; k < c.probes.pressure_probes.size(); ++k)
       {
-        const rig::TankPoint &p = c.probes.pressure_probes[k];
+        const sph::TankPoint &p = c.probes.pressure_probes[k];
         probe_list.push_back({{"name", p.name},
                               {"position_m", {p.point.x(), p.point.y(), p.point.z()}},
                               {"peak_Pa", fluid.probe_peaks[k]}});
       }
-    for (const rig::TankPoint &g : c.probes.wave_gauges)
+    for (const sph::TankPoint &g : c.probes.wave_gauges)
       gauge_list.push_back({{"name", g.name}, {"position_m", {g.point.x(), g.point.y(), 0.}}});
     j["pressure_probes"]         = probe_list;
     j["wave_gauges"]             = gauge_list;

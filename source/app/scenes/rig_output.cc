@@ -33,7 +33,7 @@ namespace seiche::app::platform_scene
     std::vector<std::string> probe_columns(const rig::ProbeLayout &probes)
     {
       std::vector<std::string> columns = {"time_s", "P1_Pa", "P2_Pa"};
-      for (const rig::TankPoint &p : probes.pressure_probes)
+      for (const sph::TankPoint &p : probes.pressure_probes)
         columns.push_back(p.name + "_Pa");
       return columns;
     }
@@ -160,7 +160,7 @@ namespace seiche::app::platform_scene
     if (!probes.wave_gauges.empty())
       {
         std::vector<std::string> columns = {"time_s"};
-        for (const rig::TankPoint &g : probes.wave_gauges)
+        for (const sph::TankPoint &g : probes.wave_gauges)
           columns.push_back(g.name + "_m");
         elevation_csv = std::make_unique<io::CsvWriter>(out / "elevation.csv", columns);
       }

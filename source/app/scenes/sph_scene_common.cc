@@ -1,4 +1,5 @@
 #include <seiche/app/parameter_error.h>
+#include <seiche/app/parameter_parsing.h>
 #include <seiche/base/physical_constants.h>
 #include <seiche/io/markdown_report.h>
 #include <seiche/io/point_cloud_vtu.h>
@@ -11,6 +12,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -131,6 +133,39 @@ namespace seiche::app::sph_scene
   {
     return std::abs(amplitude) * 2. * M_PI / period +
            std::sqrt(physical_constants::gravity * depth);
+  }
+
+  void declare_probe_lists(dealii::ParameterHandler &prm)
+  {
+    prm.declare_entry("Pressure probes", "", named_values_pattern(3, 3),
+                      "More pressure probes, in probes.csv as NAME_Pa after P1 and P2: "
+                      "'NAME: x, y, z; ...', tank-frame points (m; origin at the centre of "
+                      "the inner bottom face; y unused in 2-D), placed as given (put them "
+                      "the DBC gap, Inset h, inside the fluid).");
+    prm.declare_entry("Wave gauges", "", named_values_pattern(1, 2),
+                      "Wave gauges, in elevation.csv as NAME_m (tank-frame elevation) after "
+                      "the scene's own columns: 'NAME: x; ...' or 'NAME: x, y; ...' (3-D), the "
+                      "free surface on the vertical line through that tank-frame point.");
+  }
+
+  ProbeLists parse_probe_lists(dealii::ParameterHandler &prm, const int dim,
+                               const std::vector<std::string> &probe_columns,
+                               const std::vector<std::string> &gauge_columns)
+  {
+    const auto read = [&](const std::string &entry, const unsigned min, const unsigned max,
+                          std::vector<std::string> names) {
+      std::vector<sph::TankPoint> points;
+      for (const auto &[name, v] : get_named_numbers(prm, "Probes/" + entry, min, max))
+        {
+          require(std::find(names.begin(), names.end(), name) == names.end(), "Probes/" + entry,
+                  "a name not used by another column ('" + name + "')");
+          names.push_back(name);
+          points.push_back({name, max == 3 ? Eigen::Vector3d(v[0], dim == 3 ? v[1] : 0., v[2]) :
+                                             Eigen::Vector3d(v[0], v.size() > 1 && dim == 3 ? v[1] : 0., 0.)});
+        }
+      return points;
+    };
+    return {read("Pressure probes", 3, 3, probe_columns), read("Wave gauges", 1, 2, gauge_columns)};
   }
 
   void declare_output_parameters(dealii::ParameterHandler &prm)

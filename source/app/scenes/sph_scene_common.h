@@ -6,6 +6,7 @@
 #include <seiche/app/parameter_error.h>
 #include <seiche/app/scene.h>
 #include <seiche/sph/fluid_parameters.h>
+#include <seiche/sph/probes.h>
 #include <seiche/sph/weakly_compressible_sph.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace seiche::app::sph_scene
 {
@@ -32,6 +34,19 @@ namespace seiche::app::sph_scene
   /// wave's phase speed √(g tanh(k d)/k), and so its particle speed up to breaking (the
   /// kinematic breaking criterion, u_crest = c_phase).
   double sway_fluid_speed(double amplitude, double period, double depth);
+
+  /// Inside subsection `Probes`: `Pressure probes` and `Wave gauges`, the user's lists of
+  /// tank-frame points.
+  void declare_probe_lists(dealii::ParameterHandler &prm);
+  struct ProbeLists
+  {
+    std::vector<sph::TankPoint> pressure_probes, wave_gauges;
+  };
+  /// Their items (y set to 0 in 2-D, a gauge's z to 0); a name must differ from the others of
+  /// its list and from the scene's own columns, `probe_columns` and `gauge_columns`.
+  ProbeLists parse_probe_lists(dealii::ParameterHandler &prm, int dim,
+                               const std::vector<std::string> &probe_columns,
+                               const std::vector<std::string> &gauge_columns);
 
   struct OutputSettings
   {

@@ -68,15 +68,7 @@ namespace seiche::app
         prm.declare_entry("Inset", "1.5", Double(),
                           "Distance of the pressure probes inside the fluid from their wall, "
                           "in smoothing lengths h (the DBC gap).");
-        prm.declare_entry("Pressure probes", "", named_values_pattern(3, 3),
-                          "More pressure probes, in probes.csv as NAME_Pa after P1 and P2: "
-                          "'NAME: x, y, z; ...', tank-frame points (m; origin at the centre of "
-                          "the inner bottom face; y unused in 2-D), placed as given (put them "
-                          "the DBC gap, Inset h, inside the fluid).");
-        prm.declare_entry("Wave gauges", "", named_values_pattern(1, 2),
-                          "More wave gauges, in elevation.csv as NAME_m: 'NAME: x; ...' or "
-                          "'NAME: x, y; ...' (3-D), the free surface on the vertical line at "
-                          "that tank-frame point.");
+        sph_scene::declare_probe_lists(prm);
         prm.leave_subsection();
         prm.declare_entry("End time", "6.6", Double(), "Simulated time (s).");
         sph_scene::declare_fluid_parameters(prm);
@@ -123,8 +115,10 @@ namespace seiche::app
         p1_height = prm.get_double("P1 height");
         p2_offset = prm.get_double("P2 distance from wall");
         inset     = prm.get_double("Inset");
-        const auto probe_items = get_named_numbers(prm, "Probes/Pressure probes", 3, 3);
-        const auto gauge_items = get_named_numbers(prm, "Probes/Wave gauges", 1, 2);
+        const sph_scene::ProbeLists lists =
+          sph_scene::parse_probe_lists(prm, dim, {"P1", "P2"}, {"eta_minus_x", "eta_plus_x"});
+        probes = lists.pressure_probes;
+        gauges = lists.wave_gauges;
         prm.leave_subsection();
         end_time = prm.get_double("End time");
         require(end_time > 0, "End time", "a positive time in s");
@@ -139,24 +133,6 @@ namespace seiche::app
                     "a table moving the 2-D slice in x, z and pitch only (y, roll, yaw 0)");
             amplitude = std::max(m[0], m[2]);
           }
-        std::vector<std::string> names = {"P1", "P2"};
-        const auto               check_name = [&](const std::string &name, const std::string &path) {
-          require(std::find(names.begin(), names.end(), name) == names.end(), path,
-                  "a name not used by another probe or gauge ('" + name + "')");
-          names.push_back(name);
-        };
-        for (const auto &[name, v] : probe_items)
-          {
-            check_name(name, "Probes/Pressure probes");
-            probes.push_back({name, Eigen::Vector3d(v[0], dim == 3 ? v[1] : 0., v[2])});
-          }
-        names = {"eta_minus_x", "eta_plus_x"};
-        for (const auto &[name, v] : gauge_items)
-          {
-            check_name(name, "Probes/Wave gauges");
-            gauges.push_back({name, Eigen::Vector3d(v[0], v.size() > 1 && dim == 3 ? v[1] : 0., 0.)});
-          }
-
         const double depth = fill_ratio * tank.height;
         // A table's fastest translation plus the long-wave celerity, as for the sway.
         const double expected_speed =
@@ -181,9 +157,9 @@ namespace seiche::app
         p2 = Eigen::Vector3d(0.5 * tank.length - p2_offset, 0., tank.height - inset * h);
         tank.require_inside(p1, "probe P1 (Probes/P1 height, Probes/Inset)", dim);
         tank.require_inside(p2, "probe P2 (Probes/P2 distance from wall, Probes/Inset)", dim);
-        for (const NamedPoint &p : probes)
+        for (const sph::TankPoint &p : probes)
           tank.require_inside(p.point, "probe " + p.name + " (Probes/Pressure probes)", dim);
-        for (const NamedPoint &g : gauges)
+        for (const sph::TankPoint &g : gauges)
           tank.require_inside(g.point + Eigen::Vector3d(0., 0., 0.5 * tank.height),
                               "wave gauge " + g.name + " (Probes/Wave gauges)", dim);
         output = sph_scene::parse_output_parameters(prm);
@@ -237,12 +213,12 @@ namespace seiche::app
         std::vector<sph::ElevationProbe<dim>> more_gauges;
         std::vector<std::string> probe_columns = {"time_s", "P1_Pa", "P2_Pa"},
                                  gauge_columns = {"time_s", "eta_minus_x_m", "eta_plus_x_m"};
-        for (const NamedPoint &p : probes)
+        for (const sph::TankPoint &p : probes)
           {
             more_probes.emplace_back(sph::from_3d<dim>(p.point));
             probe_columns.push_back(p.name + "_Pa");
           }
-        for (const NamedPoint &g : gauges)
+        for (const sph::TankPoint &g : gauges)
           {
             more_gauges.emplace_back(sph::from_3d<dim>(g.point), tank.height);
             gauge_columns.push_back(g.name + "_m");
@@ -305,7 +281,7 @@ namespace seiche::app
           probe_list.push_back({{"name", probes[k].name},
                                 {"position_m", {probes[k].point[0], probes[k].point[1], probes[k].point[2]}},
                                 {"peak_Pa", probe_peaks[k]}});
-        for (const NamedPoint &g : gauges)
+        for (const sph::TankPoint &g : gauges)
           gauge_list.push_back({{"name", g.name}, {"position_m", {g.point[0], g.point[1], 0.}}});
         summary["pressure_probes"] = probe_list;
         summary["wave_gauges"]     = gauge_list;
@@ -327,18 +303,13 @@ namespace seiche::app
       }
 
     private:
-      struct NamedPoint
-      {
-        std::string     name;
-        Eigen::Vector3d point; ///< tank frame (x, y, z); a gauge's z is unused
-      };
       sph::RectangularTank      tank;
       double                    fill_ratio = 0, amplitude = 0, period = 0, rest_time = 0,
                              ramp_time = 0, phase = 0, p1_height = 0, p2_offset = 0, inset = 0,
                              end_time = 0;
       std::shared_ptr<const MotionTable> table;
       std::filesystem::path              table_file;
-      std::vector<NamedPoint>            probes, gauges;
+      std::vector<sph::TankPoint>        probes, gauges;
       Eigen::Vector3d           p1, p2;
       sph::FluidParameters      fluid;
       sph_scene::OutputSettings output;
