@@ -15,12 +15,10 @@
 // CSV: case_index 0 dam break (error: mean ΔZ, second_error: mean |ΔZ|), 1 still water
 // (error: p/p_exact − 1), 2 forced sway (error: F/F_linear − 1).
 #include <seiche/io/csv_writer.h>
-#include <seiche/sph/linear_sloshing.h>
-#include <seiche/sph/prescribed_sway.h>
 #include <seiche/sph/probes.h>
 
 #include "dam_break_setup.h"
-#include "sph_references.h"
+#include "forced_sway_setup.h"
 #include "tank_setup.h"
 
 #include <chrono>
@@ -32,8 +30,7 @@ using namespace seiche::sph;
 
 namespace
 {
-  constexpr double L = test_support::reference_length, d = test_support::reference_depth,
-                   B = test_support::reference_breadth, rho0 = 1000.;
+  constexpr double d = test_support::reference_depth, rho0 = 1000.;
   constexpr double g = seiche::physical_constants::gravity;
 
   struct Measured
@@ -92,28 +89,10 @@ namespace
 
   Measured forced_sway(const double cfl)
   {
-    const double A = 0.01, T = 3., t0 = 1., w = 2. * M_PI / T;
-    const FluidParameters prm = reference_fluid(cfl);
-    const PrescribedSway  sway(A, T, t0, T);
-    auto sph = test_support::make_tank_simulation<2>(prm, reference_tank(),
-                                                     [](const Eigen::Vector2d &p) { return p[1] < d; });
-    sph->body(0).set_prescribed_motion([sway](const double time) { return sway.state(time); });
-    sph->initialize(0.);
-    const auto          start = std::chrono::steady_clock::now();
-    const double        t_fit = t0 + T, t_end = t0 + 3. * T, dt = 0.01;
-    std::vector<double> t, fx;
-    sph->advance_to(t_fit);
-    for (double time = t_fit + dt; time <= t_end + 1e-9; time += dt)
-      {
-        sph->reset_wrench_average(0);
-        sph->advance_to(time);
-        t.push_back(time - 0.5 * dt);
-        fx.push_back(sph->averaged_wrench(0).force[0]);
-      }
-    const double amplitude = references::forced_harmonic_amplitude(
-      t, fx, t0, w, linear_sloshing_frequency(1, L, d));
-    const double reference = sway_force_amplification(L, d, w) * rho0 * L * B * d * A * w * w;
-    return {amplitude / reference - 1., 0., sph->n_fluid_particles(), sph->n_steps(), sph->time(),
+    const FluidParameters prm   = reference_fluid(cfl);
+    const auto            start = std::chrono::steady_clock::now();
+    const auto            f     = test_support::forced_sway_force(prm, 0.01, 3., 1.);
+    return {f.amplitude / f.linear - 1., 0., f.n_fluid_particles, f.n_steps, f.simulated_time,
             seconds_since(start), prm.speed_of_sound, prm.particle_spacing};
   }
 

@@ -13,7 +13,6 @@
 #include <seiche/base/physical_constants.h>
 #include <seiche/sph/kernels.h>
 #include <seiche/sph/linear_sloshing.h>
-#include <seiche/sph/prescribed_sway.h>
 #include <seiche/sph/probes.h>
 
 #include <gtest/gtest.h>
@@ -21,6 +20,7 @@
 #include <fstream>
 
 #include "sph_references.h"
+#include "forced_sway_setup.h"
 #include "tank_setup.h"
 
 using namespace seiche::sph;
@@ -69,32 +69,10 @@ TEST(Sloshing, FreePeriodOfModeOne)
 
 TEST(Sloshing, SmallForcedSwayForceAmplitude)
 {
-  const double A = 0.01, T = 3., t0 = 1., dx = 0.01;
-  const double w = 2. * pi / T;
-  const PrescribedSway sway(A, T, t0, T);
-  auto sph = test_support::make_tank_simulation<2>(
-    reference_fluid(dx), reference_tank(), [](const Eigen::Vector2d &p) { return p[1] < d; });
-  sph->body(0).set_prescribed_motion([sway](const double time) { return sway.state(time); });
-  sph->initialize(0.);
-
-  // The forcing harmonic after the ramp, beside the free mode-1 oscillation the start leaves.
-  const double w1    = linear_sloshing_frequency(1, L, d);
-  const double t_fit = t0 + T, t_end = t0 + 3. * T, dt = 0.01;
-  std::vector<double> t, fx;
-  sph->advance_to(t_fit);
-  for (double time = t_fit + dt; time <= t_end + 1e-9; time += dt)
-    {
-      sph->reset_wrench_average(0);
-      sph->advance_to(time);
-      t.push_back(time - 0.5 * dt);
-      fx.push_back(sph->averaged_wrench(0).force[0]);
-    }
-  const double amplitude = references::forced_harmonic_amplitude(t, fx, t0, w, w1);
-
-  const double bracket = sway_force_amplification(L, d, w);
-  EXPECT_NEAR(bracket, 1.082, 2e-3);
-  const double m         = 1000. * L * B * d;
-  const double reference = bracket * m * A * w * w;
+  const double A = 0.01, T = 3., t0 = 1., w = 2. * pi / T;
+  EXPECT_NEAR(sway_force_amplification(L, d, w), 1.082, 2e-3);
+  const auto   force     = test_support::forced_sway_force(reference_fluid(0.01), A, T, t0);
+  const double amplitude = force.amplitude, reference = force.linear;
   std::cout << "forced sway: first-harmonic Fx amplitude " << amplitude << " N, linear theory "
             << reference << " N\n";
   EXPECT_NEAR(amplitude, reference, 0.05 * reference);
