@@ -8,7 +8,9 @@ seiche_add_module(fe
     elasticity_problem.cc
     gmsh_mesh.cc
     material.cc
+    mesh_size_field.cc
     sparse_cholesky.cc
+    stress_error_indicator.cc
   DEPENDS seiche_io Eigen3::Eigen ${GMSH_LIBRARY} ${CHOLMOD_LIBRARY}
   DEAL_II PUBLIC)
 target_include_directories(seiche_fe PUBLIC ${GMSH_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})

@@ -1,4 +1,5 @@
 #include <seiche/fe/gmsh_mesh.h>
+#include <seiche/fe/mesh_size_field.h>
 
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/grid_tools.h>
@@ -74,12 +75,47 @@ namespace seiche::fe
         }
       return groups;
     }
+
+    /// Make `field` gmsh's background mesh: a list-based view (independent of the model being
+    /// meshed, which gmsh requires of a background view) of scalar simplices, "SS" tetrahedra
+    /// or "ST" triangles, each given as its vertices' x, then y, then z coordinates and then
+    /// its vertices' sizes; a PostView field interpolates it.
+    void set_background_size_field(const MeshSizeField &field)
+    {
+      const unsigned n = field.dim + 1;
+      std::vector<double> data;
+      data.reserve(field.simplices.size() * 4 * n);
+      for (const auto &s : field.simplices)
+        {
+          for (unsigned d = 0; d < 3; ++d)
+            for (unsigned v = 0; v < n; ++v)
+              data.push_back(field.vertices[s[v]][d]);
+          for (unsigned v = 0; v < n; ++v)
+            data.push_back(field.sizes[s[v]]);
+        }
+      const int view = gmsh::view::add("seiche size field");
+      gmsh::view::addListData(view, field.dim == 3 ? "SS" : "ST",
+                              static_cast<int>(field.simplices.size()), data);
+      const int background = gmsh::model::mesh::field::add("PostView");
+      gmsh::model::mesh::field::setNumber(background, "ViewTag", view);
+      gmsh::model::mesh::field::setAsBackgroundMesh(background);
+      gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+      gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+      gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+      gmsh::option::setNumber("Mesh.MeshSizeMin", field.min_size());
+      gmsh::option::setNumber("Mesh.MeshSizeMax", field.max_size());
+    }
   } // namespace
 
   PhysicalGroups mesh_geo_file(const std::filesystem::path &geo_file,
                                const std::filesystem::path &msh_file, int dim,
-                               const std::map<std::string, double> &parameters)
+                               const std::map<std::string, double> &parameters,
+                               const MeshSizeField                 *size_field)
   {
+    if (size_field && size_field->dim != static_cast<unsigned>(dim))
+      throw std::invalid_argument("mesh size field of dimension " + std::to_string(size_field->dim) +
+                                  " for a " + std::to_string(dim) + "-D mesh of '" +
+                                  geo_file.string() + "'");
     if (!std::filesystem::is_regular_file(geo_file))
       throw std::invalid_argument("geometry file '" + geo_file.string() + "' does not exist");
 
@@ -95,6 +131,8 @@ namespace seiche::fe
     try
       {
         gmsh::open(geo_file.string());
+        if (size_field)
+          set_background_size_field(*size_field);
         gmsh::option::setNumber("Mesh.ElementOrder", 1);
         gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
         gmsh::model::mesh::generate(dim);
@@ -200,9 +238,13 @@ namespace seiche::fe
                            const std::map<std::string, double> &parameters,
                            const std::filesystem::path         &msh_folder,
                            const std::string                   &msh_name,
-                           dealii::Triangulation<dim>          &triangulation)
+                           dealii::Triangulation<dim>          &triangulation,
+                           const MeshSizeField                 *size_field)
   {
     check_mesh_file(mesh_file);
+    if (size_field && mesh_file.extension() != ".geo")
+      throw std::invalid_argument("mesh file '" + mesh_file.string() +
+                                  "': a mesh size field needs a .geo to remesh");
     std::filesystem::path msh = mesh_file;
     PhysicalGroups        groups;
     if (mesh_file.extension() == ".geo")
@@ -211,7 +253,7 @@ namespace seiche::fe
           throw std::invalid_argument("meshing '" + mesh_file.string() +
                                       "' needs a folder and a name for its .msh");
         msh    = msh_folder / msh_name;
-        groups = mesh_geo_file(mesh_file, msh, dim, parameters);
+        groups = mesh_geo_file(mesh_file, msh, dim, parameters, size_field);
       }
     else
       groups = read_physical_groups(msh, dim);
@@ -233,9 +275,9 @@ namespace seiche::fe
   template PhysicalGroups read_mesh<2>(const std::filesystem::path &,
                                        const std::map<std::string, double> &,
                                        const std::filesystem::path &, const std::string &,
-                                       dealii::Triangulation<2> &);
+                                       dealii::Triangulation<2> &, const MeshSizeField *);
   template PhysicalGroups read_mesh<3>(const std::filesystem::path &,
                                        const std::map<std::string, double> &,
                                        const std::filesystem::path &, const std::string &,
-                                       dealii::Triangulation<3> &);
+                                       dealii::Triangulation<3> &, const MeshSizeField *);
 } // namespace seiche::fe

@@ -28,3 +28,6 @@ seiche_fe_fine_test(fe_nafems_le1 300)
 
 seiche_add_test(NAME fe_rigid_coupling SOURCES rigid_coupling_test.cc
   LIBRARIES seiche_fe MAIN seiche_test_main_mpi DEAL_II TIMEOUT 300)
+
+seiche_add_test(NAME fe_stress_focused_mesh SOURCES stress_focused_mesh_test.cc
+  LIBRARIES seiche_fe seiche_test_common MAIN seiche_test_main_mpi DEAL_II TIMEOUT 120)

@@ -17,6 +17,8 @@
 // plate_with_a_hole's with its PolarManifold on the hole and TransfiniteInterpolationManifold
 // on the cells, and the ElasticityProblem maps with MappingQ(p). (A faceted hole would cap
 // degree 2 near O(h^1.5), doc/validation.md §4.)
+#include "kirsch_solution.h"
+
 #include <seiche/fe/elasticity_problem.h>
 #include <seiche/fe/von_mises.h>
 
@@ -35,16 +37,10 @@ namespace
   using namespace seiche::fe;
   constexpr double a = 0.4, R = 1.0, S = 100e6; // hole radius, half width (m), remote σ (Pa)
 
-  /// Kirsch's stress (σ_xx, σ_yy, σ_xy) at (x, y).
+  /// Kirsch's stress (σ_xx, σ_yy, σ_xy) at (x, y) (tests/fe/kirsch_solution.h).
   std::array<double, 3> kirsch_stress(const double x, const double y)
   {
-    const double r2 = x * x + y * y, t = std::atan2(y, x);
-    const double q2 = a * a / r2, q4 = q2 * q2;
-    const double c2 = std::cos(2 * t), c4 = std::cos(4 * t);
-    const double s2 = std::sin(2 * t), s4 = std::sin(4 * t);
-    return {{S * (1 - q2 * (1.5 * c2 + c4) + 1.5 * q4 * c4),
-             S * (-q2 * (0.5 * c2 - c4) - 1.5 * q4 * c4),
-             S * (-q2 * (0.5 * s2 + s4) + 1.5 * q4 * s4)}};
+    return seiche::testing::kirsch_stress(x, y, a, S);
   }
 
   /// Quarter of plate_with_a_hole (no padding: the square [−R, R]² less the hole), with the

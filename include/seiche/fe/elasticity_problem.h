@@ -189,6 +189,10 @@ namespace seiche::fe
     Vector3 surface_centroid(const std::string &surface) const;
     double  surface_area(const std::string &surface) const;
 
+    /// Whether `p` lies within the load-introduction distance of a clamped or rigidly coupled
+    /// surface (the bounding box of the surface, widened by that distance).
+    bool in_load_introduction_zone(const dealii::Point<dim> &p) const;
+
     /// Von Mises peaks of a displacement field (see Settings::load_introduction_distance).
     std::pair<StressPeak, StressPeak> stress_peaks(const dealii::TrilinosWrappers::MPI::Vector &u) const;
 
@@ -232,7 +236,6 @@ namespace seiche::fe
     double effective_lambda() const;
     void   check_surface(const std::string &surface) const;
     dealii::types::boundary_id boundary_id(const std::string &surface) const;
-    bool in_load_introduction_zone(const dealii::Point<dim> &p) const;
 
     const dealii::Triangulation<dim> &triangulation;
     PhysicalGroups                    groups;

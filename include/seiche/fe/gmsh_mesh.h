@@ -17,6 +17,8 @@
 
 namespace seiche::fe
 {
+  struct MeshSizeField;
+
   struct PhysicalGroups
   {
     std::map<std::string, int> boundaries; ///< name → tag (dimension dim − 1)
@@ -29,10 +31,14 @@ namespace seiche::fe
   /// Mesh `geo_file` in `dim` dimensions with gmsh, overriding the .geo's parameters (those
   /// written `If (!Exists(NAME)) NAME = default; EndIf`), and write msh 4.1 to `msh_file`
   /// (nothing is written when `msh_file` is empty). Throws with gmsh's message when the
-  /// geometry cannot be meshed.
+  /// geometry cannot be meshed. A `size_field` (fe/mesh_size_field.h) replaces the .geo's own
+  /// size fields: it becomes gmsh's background mesh (a list-based post-processing view read by
+  /// a PostView field), sizes from points, curvature and the boundary are switched off, and
+  /// the element sizes are bounded by the field's smallest and largest values.
   PhysicalGroups mesh_geo_file(const std::filesystem::path &geo_file,
                                const std::filesystem::path &msh_file, int dim,
-                               const std::map<std::string, double> &parameters);
+                               const std::map<std::string, double> &parameters,
+                               const MeshSizeField                 *size_field = nullptr);
 
   /// The physical groups of an existing .msh file.
   PhysicalGroups read_physical_groups(const std::filesystem::path &msh_file, int dim);
@@ -46,13 +52,15 @@ namespace seiche::fe
   /// `mesh_file` into `triangulation` (which must be empty): a .geo is meshed with `parameters`
   /// and its .msh written as `msh_folder / msh_name`; a first-order .msh is read as it is
   /// (`parameters` and the folder unused). Returns the physical groups. Throws naming the file
-  /// for any other extension, a missing file, or a .geo given without a folder.
+  /// for any other extension, a missing file, or a .geo given without a folder; a
+  /// `size_field` (see mesh_geo_file) needs a .geo.
   template <int dim>
   PhysicalGroups read_mesh(const std::filesystem::path         &mesh_file,
                            const std::map<std::string, double> &parameters,
                            const std::filesystem::path         &msh_folder,
                            const std::string                   &msh_name,
-                           dealii::Triangulation<dim>          &triangulation);
+                           dealii::Triangulation<dim>          &triangulation,
+                           const MeshSizeField                 *size_field = nullptr);
 
   /// The physical groups of a .geo (meshed with `parameters` in gmsh's memory, so that an
   /// unmeshable geometry is refused too; nothing is written) or of a .msh.
