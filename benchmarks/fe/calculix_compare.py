@@ -56,6 +56,7 @@ def seiche_prm(mesh_size, force, zone, solver):
         "Mesh file": str(SOURCE / "meshes" / "s_beam_loadcell.geo"),
         "Mesh size": repr(mesh_size),
         "Mesh size factors": "1",
+        "Refinement": "uniform",
         "Write VTU": "false",
         "Load introduction distance": repr(zone),
         "Remote force": ", ".join(repr(f) for f in force),

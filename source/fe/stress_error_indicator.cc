@@ -4,6 +4,7 @@
 #include <deal.II/base/quadrature.h>
 #include <deal.II/fe/fe_values.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace seiche::fe
@@ -73,7 +74,9 @@ namespace seiche::fe
             std::array<double, 6> difference;
             for (unsigned c = 0; c < 6; ++c)
               difference[c] = recovered[v][c] - cell_stress[index][c];
-            result.values[c_index] = std::max(result.values[c_index], von_mises(difference) / reference_stress);
+            const double relevance = std::min(1.0, von_mises(cell_stress[index]) / reference_stress);
+            result.values[c_index] = std::max(result.values[c_index],
+                                              relevance * von_mises(difference) / reference_stress);
             result.excluded[c_index] = false;
           }
         ++c_index;

@@ -67,14 +67,19 @@ INSTANTIATE_TEST_SUITE_P(
     BadInputCase{"load_on_no_surface", "set Remote load surface = top_load", "set Remote load surface =",
                  "applies no load"},
     BadInputCase{"malformed_vector", "set Remote force        = 0, 0, 1961.33", "set Remote force = 0, zero, 1961.33",
-                 ":40: Load case 1/Remote force = '0, zero, 1961.33': expected 2 to 3 "
+                 ":47: Load case 1/Remote force = '0, zero, 1961.33': expected 2 to 3 "
                  "comma-separated numbers ('zero' is not a number)"},
     BadInputCase{"misspelt_entry", "set Degree", "set Degre",
-                 ":16: no parameter 'Degre' in subsection Finite elements; did you mean 'Degree'?"},
+                 ":23: no parameter 'Degre' in subsection Finite elements; did you mean 'Degree'?"},
     BadInputCase{"bad_geometry_parameters", "set Geometry parameters *=.*",
                  "set Geometry parameters = slot_height 0.004",
                  ":10: Mesh/Geometry parameters = 'slot_height 0.004': expected 'name = value' "
                  "items separated by ','"},
+    BadInputCase{"zero_peak_tolerance", "set Peak tolerance *=.*", "set Peak tolerance = 0",
+                 "Mesh/Peak tolerance"},
+    BadInputCase{"minimum_size_above_initial", "set Refinement ratio *=.*",
+                 "set Refinement ratio = 0.5\n  set Minimum size factor = 0.9\n  set Initial size factor = 0.5",
+                 "Mesh/Minimum size factor"},
     BadInputCase{"unmeshable_geometry", "set Geometry parameters *=.*",
                  "set Geometry parameters = hole_depth = 0.05", "gmsh cannot mesh"}),
   [](const auto &info) { return info.param.name; });

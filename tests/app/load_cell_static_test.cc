@@ -17,7 +17,7 @@ namespace
   // Geometry of the test cell, passed explicitly so the expected slot roots follow from it.
   constexpr double W = 0.0508, H = 0.0762, s = 0.004, d = 0.024, wall = 0.019, r = 0.0015;
 
-  std::string test_prm(const std::filesystem::path &dir)
+  std::string test_prm(const std::filesystem::path &dir, const std::string &refinement = "uniform")
   {
     std::string prm = read_text(source_dir() / "prm" / "loadcell_static.prm");
     prm = std::regex_replace(prm, std::regex("set Mesh file *=.*"),
@@ -27,6 +27,7 @@ namespace
                              "wall_width = 0.019, fillet_radius = 0.0015");
     prm = std::regex_replace(prm, std::regex("set Mesh size *=.*"), "set Mesh size = 0.004");
     prm = std::regex_replace(prm, std::regex("set Mesh size factors *=.*"), "set Mesh size factors = 1, 0.75");
+    prm = std::regex_replace(prm, std::regex("set Refinement *=.*"), "set Refinement = " + refinement);
     prm = std::regex_replace(prm, std::regex("set Write VTU *=.*"), "set Write VTU = true");
     write_text(dir / "cell.prm", prm);
     return (dir / "cell.prm").string();
@@ -74,4 +75,49 @@ TEST(LoadCellStatic, EquilibriumHotSpotAndConvergence)
   // Linear elasticity: the 150 % overload case scales the rated stress by 1.5 exactly.
   EXPECT_NEAR(summary["load_cases"][1]["max_von_mises_Pa"].get<double>() / rated["max_von_mises_Pa"].get<double>(),
               1.5, 1e-6);
+}
+
+// The stress-focused series (fe/stress_error_indicator.h, fe/mesh_size_field.h) end to end on a
+// coarse cell: from 8 mm, each next mesh refined where the stress error indicator is largest,
+// at most 2 remeshings. The meshes shrink at the hot spot (the slot roots) while the bulk keeps
+// its size, and summary.json reports every step.
+TEST(LoadCellStatic, StressFocusedSeriesRefinesAtTheHotSpot)
+{
+  const auto dir = fresh_directory("load_cell_static_focused");
+  std::string prm = test_prm(dir, "stress focused");
+  prm = std::regex_replace(read_text(prm), std::regex("set Initial size factor *=.*"), "set Initial size factor = 2");
+  prm = std::regex_replace(prm, std::regex("set Write VTU *=.*"), "set Write VTU = false");
+  prm = std::regex_replace(prm, std::regex("set Peak tolerance *=.*"),
+                           "set Peak tolerance = 0.01\n  set Maximum refinement steps = 2");
+  write_text(dir / "focused.prm", prm);
+  const auto run = run_seiche((dir / "focused.prm").string() + " --output " + (dir / "out").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+
+  const auto summary = seiche::io::read_json(dir / "out" / "summary.json");
+  EXPECT_EQ(summary["mesh_refinement"], "stress focused");
+  const auto &series = summary["mesh_series"];
+  ASSERT_GE(series.size(), 2u);
+  ASSERT_LE(series.size(), 3u);
+  for (const auto &step : series)
+    for (const char *key : {"n_dofs", "wall_time_s", "max_von_mises_Pa", "max_von_mises_nodal_average_Pa",
+                            "smallest_cell_size_m", "largest_cell_size_m"})
+      EXPECT_TRUE(step.contains(key)) << key;
+  // Finer at the hot spot than the first mesh, and no cell much larger than its bulk size.
+  EXPECT_LT(series.back()["smallest_cell_size_m"].get<double>(),
+            0.75 * series[0]["smallest_cell_size_m"].get<double>());
+  EXPECT_LT(series.back()["largest_cell_size_m"].get<double>(), 2 * 0.008);
+  // The verdict's figures are those of the last step; its band the change from the one before.
+  EXPECT_EQ(summary["n_dofs"], series.back()["n_dofs"]);
+  EXPECT_DOUBLE_EQ(summary["max_von_mises_Pa"].get<double>(), series.back()["max_von_mises_Pa"].get<double>());
+  const double last = series.back()["max_von_mises_Pa"], before = series[series.size() - 2]["max_von_mises_Pa"];
+  EXPECT_NEAR(summary["convergence_band"].get<double>(), std::abs(last - before) / last, 1e-12);
+  EXPECT_EQ(summary["mesh_series_converged"].get<bool>(), std::abs(last - before) / last < 0.01);
+
+  // The hot spot stays at a slot root (as on the uniform meshes).
+  const double end_block = (H - 2 * s - d) / 2;
+  const auto   at        = summary["load_cases"][0]["max_von_mises_location_m"];
+  const double x = at[0], z = at[2];
+  const double to_upper = std::hypot(x - (W / 2 - wall), z - (H - end_block - s / 2));
+  const double to_lower = std::hypot(x - (-W / 2 + wall), z - (end_block + s / 2));
+  EXPECT_LT(std::min(to_upper, to_lower), s / 2 + r) << "peak at x = " << x << ", z = " << z;
 }

@@ -48,7 +48,7 @@ TEST(PlatformSuperelement, StaticWeightAndStressAgainstDirectFESolve)
 
   auto fe_static = with_settings(read_text(source_dir() / "prm" / "loadcell_static.prm"),
                                  coarse_cell);
-  fe_static = with_settings(fe_static, {{"Mesh size factors", "1"}});
+  fe_static = with_settings(fe_static, {{"Mesh size factors", "1"}, {"Refinement", "uniform"}});
   write_text(dir / "static.prm", fe_static);
   run = run_seiche((dir / "static.prm").string() + " --output " + (dir / "static").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;

@@ -3,6 +3,11 @@
 // report. The verdict uses the body's peak von Mises stress (outside the zones next to
 // idealised load introductions, whose stress does not converge) raised by the change of the
 // peak between the two finest meshes, so that the discretisation error is on the safe side.
+//
+// The series is uniform (the .geo meshed at each of `Mesh size factors`) or stress focused:
+// each next mesh is the .geo remeshed on a size field from the previous solution's stress
+// error indicator (fe/stress_error_indicator.h, fe/mesh_size_field.h), refined where the stress
+// peaks, until the governing load case's peak changes by less than `Peak tolerance`.
 #include <seiche/app/material_parameters.h>
 #include <seiche/app/parameter_parsing.h>
 #include <seiche/app/scene.h>
@@ -10,6 +15,8 @@
 #include <seiche/assessment/safety_verdict.h>
 #include <seiche/fe/elasticity_problem.h>
 #include <seiche/fe/gmsh_mesh.h>
+#include <seiche/fe/mesh_size_field.h>
+#include <seiche/fe/stress_error_indicator.h>
 #include <seiche/io/atomic_file.h>
 #include <seiche/io/markdown_report.h>
 #include <seiche/io/summary_json.h>
@@ -25,6 +32,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace seiche::app
@@ -48,6 +57,12 @@ namespace seiche::app
       double       required_safety_factor = 0; ///< 0: the global one
     };
 
+    enum class Refinement
+    {
+      uniform,
+      stress_focused
+    };
+
     struct Config
     {
       std::filesystem::path         mesh_file;
@@ -55,6 +70,13 @@ namespace seiche::app
       std::map<std::string, double> geometry_parameters;
       double                        mesh_size = 0;
       std::vector<double>           mesh_size_factors;
+      Refinement                    refinement = Refinement::uniform;
+      double                        peak_tolerance = 0.01;
+      unsigned int                  max_refinement_steps = 6;
+      double                        max_dofs = 2e6;
+      double                        min_size_factor = 0.1;
+      double                        refinement_ratio = 0.5;
+      double                        initial_size_factor = 3;
       fe::IsotropicElasticMaterial  material;
       fe::ElasticityProblem<3>::Settings fe_settings;
       std::vector<fe::Support>      supports;
@@ -72,12 +94,17 @@ namespace seiche::app
 
     struct LevelResult
     {
-      double                  mesh_size = 0;
+      double                  mesh_size = 0; ///< the bulk (uniform) or largest target size (m)
+      double                  smallest_cell = 0, largest_cell = 0; ///< mean edge lengths (m)
+      double                  wall_time = 0; ///< meshing to last solve, s
       unsigned int            n_cells = 0;
       dealii::types::global_dof_index n_dofs = 0;
       std::vector<CaseResult> cases;
       std::map<std::string, double> seconds;
       std::vector<unsigned int>     cg_iterations; ///< of every solve, unit motions included
+      /// Stress focused: the size field of the next mesh (absent on the last level).
+      std::optional<fe::MeshSizeField> next_size_field;
+      double                           max_indicator = 0; ///< largest stress error indicator
     };
 
     class LoadCellStaticScene : public Scene
@@ -89,12 +116,26 @@ namespace seiche::app
 
     private:
       template <int dim>
-      LevelResult solve_level(const RunContext &context, unsigned int level, bool write_output);
+      LevelResult solve_level(const RunContext &context, const std::vector<LevelResult> &levels,
+                              const fe::MeshSizeField *size_field);
+      /// Whether `result`, solved after `levels`, ends the series.
+      bool series_finished(const std::vector<LevelResult> &levels, const LevelResult &result) const;
+      /// The governing load case of a level before the band: the largest peak times its
+      /// required factor (the first of those tied to round-off).
+      unsigned governing_case(const LevelResult &result) const;
+      /// Stress focused: the reference stress of each load case, the governing case's peak
+      /// times its required factor, over the case's own factor (the stress at which the case
+      /// would govern): its stress error indicator is measured against it, so that every case
+      /// draws refinement in proportion to its margin.
+      std::vector<double> reference_stresses(const LevelResult &result) const;
+      /// The relative change of the governing case's peak from `previous` to `result`.
+      double peak_change(const LevelResult &previous, const LevelResult &result) const;
       void        write_report(const RunContext &context, const std::vector<LevelResult> &levels,
                                double wall_time, double cpu_time) const;
       /// The strength criteria of load case c (its own required factor, or the global one).
       assessment::StrengthCriteria criteria(unsigned int c) const;
       Config config;
+      double initial_indicator = 0; ///< stress focused: the first mesh's largest indicator
     };
 
     void LoadCellStaticScene::declare_parameters(dealii::ParameterHandler &prm) const
@@ -118,7 +159,35 @@ namespace seiche::app
       prm.declare_entry("Mesh size factors", "2, 1.4142, 1", numbers_pattern(1, 8),
                         "Mesh-convergence series: factors on Mesh size, coarse to fine. The "
                         "report uses the last (finest) and the change from the one before as "
-                        "its uncertainty band. A single factor gives no band.");
+                        "its uncertainty band. A single factor gives no band. Uniform "
+                        "refinement only.");
+      prm.declare_entry("Refinement", "uniform", Selection("uniform|stress focused"),
+                        "uniform: the series of 'Mesh size factors'. stress focused (needs a "
+                        ".geo): each next mesh is the .geo remeshed on a size field from the "
+                        "previous solution's recovery-based (Zienkiewicz-Zhu) stress error "
+                        "indicator, refined where the stress peaks and coarsened elsewhere, "
+                        "until the governing peak changes by less than 'Peak tolerance'.");
+      prm.declare_entry("Peak tolerance", "0.01", Double(0, 1),
+                        "Stress focused: the series stops once the governing load case's peak "
+                        "von Mises (the verdict's: per cell at the vertices, outside the "
+                        "load-introduction zones) changes by less than this fraction from the "
+                        "mesh before.");
+      prm.declare_entry("Maximum refinement steps", "6", Integer(1, 20),
+                        "Stress focused: at most this many remeshings after the first mesh.");
+      prm.declare_entry("Maximum DoFs", "2e6", Double(1),
+                        "Stress focused: no further remeshing after a mesh with at least this "
+                        "many degrees of freedom.");
+      prm.declare_entry("Initial size factor", "3", Double(0),
+                        "Stress focused: the series starts on the .geo meshed at this factor "
+                        "times 'Mesh size'; no later element is larger than that bulk size.");
+      prm.declare_entry("Refinement ratio", "0.5", Double(0.1, 0.95),
+                        "Stress focused: the factor on the element size per step where the "
+                        "error indicator is largest (the indicator's target falls by this "
+                        "ratio to the power of the degree each step; 0.7071 would match a "
+                        "uniform series with factors √2 apart).");
+      prm.declare_entry("Minimum size factor", "0.1", Double(0, 1),
+                        "Stress focused: no element is made smaller than this factor times "
+                        "'Mesh size'.");
       prm.leave_subsection();
 
       prm.enter_subsection("Finite elements");
@@ -200,6 +269,24 @@ namespace seiche::app
       require(std::all_of(config.mesh_size_factors.begin(), config.mesh_size_factors.end(),
                           [](const double f) { return f > 0; }),
               "Mesh/Mesh size factors", "positive factors");
+      config.refinement = prm.get("Refinement") == "stress focused" ? Refinement::stress_focused
+                                                                     : Refinement::uniform;
+      config.peak_tolerance       = prm.get_double("Peak tolerance");
+      config.max_refinement_steps = prm.get_integer("Maximum refinement steps");
+      config.max_dofs             = prm.get_double("Maximum DoFs");
+      config.refinement_ratio     = prm.get_double("Refinement ratio");
+      config.min_size_factor      = prm.get_double("Minimum size factor");
+      config.initial_size_factor  = prm.get_double("Initial size factor");
+      if (config.refinement == Refinement::stress_focused)
+        {
+          require(ext == ".geo", "Mesh/Refinement",
+                  "'uniform' for a .msh Mesh file ('stress focused' remeshes the geometry: it "
+                  "needs a .geo)");
+          require(config.peak_tolerance > 0, "Mesh/Peak tolerance", "a positive fraction");
+          require(config.initial_size_factor > 0, "Mesh/Initial size factor", "a positive factor");
+          require(config.min_size_factor > 0 && config.min_size_factor < config.initial_size_factor,
+                  "Mesh/Minimum size factor", "a positive factor below 'Initial size factor'");
+        }
       prm.leave_subsection();
 
       prm.enter_subsection("Finite elements");
@@ -290,7 +377,9 @@ namespace seiche::app
       // Check the physical groups now, before any solve: a .geo is meshed coarsely (four
       // times the coarsest level's size) in gmsh's memory only to read its groups.
       auto check_parameters         = config.geometry_parameters;
-      check_parameters["mesh_size"] = config.mesh_size * 4 * config.mesh_size_factors.front();
+      check_parameters["mesh_size"] =
+        config.mesh_size * 4 *
+        (config.refinement == Refinement::uniform ? config.mesh_size_factors.front() : config.initial_size_factor);
       const fe::PhysicalGroups groups =
         fe::check_physical_groups(config.mesh_file, config.dimension, check_parameters);
       auto check = [&](const std::string &surface, const std::string &where) {
@@ -316,12 +405,58 @@ namespace seiche::app
         }
     }
 
-    template <int dim>
-    LevelResult LoadCellStaticScene::solve_level(const RunContext &context, unsigned int level,
-                                                 bool write_output)
+    unsigned LoadCellStaticScene::governing_case(const LevelResult &result) const
     {
-      LevelResult result;
-      result.mesh_size = config.mesh_size * config.mesh_size_factors[level];
+      unsigned   governing = 0;
+      const auto weighted  = [&](const unsigned c) {
+        return result.cases[c].solution.peak_body.von_mises * criteria(c).required_safety_factor;
+      };
+      for (unsigned c = 1; c < result.cases.size(); ++c)
+        if (weighted(c) > weighted(governing) * (1 + 1e-9))
+          governing = c;
+      return governing;
+    }
+
+    std::vector<double> LoadCellStaticScene::reference_stresses(const LevelResult &result) const
+    {
+      const unsigned g = governing_case(result);
+      const double   governing =
+        result.cases[g].solution.peak_body.von_mises * criteria(g).required_safety_factor;
+      std::vector<double> reference;
+      for (unsigned c = 0; c < result.cases.size(); ++c)
+        reference.push_back(governing / criteria(c).required_safety_factor);
+      return reference;
+    }
+
+    double LoadCellStaticScene::peak_change(const LevelResult &previous, const LevelResult &result) const
+    {
+      const unsigned g    = governing_case(result);
+      const double   peak = result.cases[g].solution.peak_body.von_mises;
+      return peak > 0 ? std::abs(peak - previous.cases[g].solution.peak_body.von_mises) / peak : 0.0;
+    }
+
+    bool LoadCellStaticScene::series_finished(const std::vector<LevelResult> &levels,
+                                              const LevelResult              &result) const
+    {
+      if (config.refinement == Refinement::uniform)
+        return levels.size() + 1 == config.mesh_size_factors.size();
+      return (!levels.empty() && peak_change(levels.back(), result) < config.peak_tolerance) ||
+             levels.size() == config.max_refinement_steps ||
+             static_cast<double>(result.n_dofs) >= config.max_dofs;
+    }
+
+    template <int dim>
+    LevelResult LoadCellStaticScene::solve_level(const RunContext               &context,
+                                                 const std::vector<LevelResult> &levels,
+                                                 const fe::MeshSizeField        *size_field)
+    {
+      const dealii::Timer level_timer;
+      const unsigned      level = levels.size();
+      LevelResult         result;
+      const double first_size = config.mesh_size * config.initial_size_factor;
+      result.mesh_size = config.refinement == Refinement::uniform ?
+                           config.mesh_size * config.mesh_size_factors[level] :
+                           (size_field ? size_field->max_size() : first_size);
 
       dealii::TimerOutput timer(std::cout, dealii::TimerOutput::never,
                                 dealii::TimerOutput::cpu_and_wall_times);
@@ -332,9 +467,15 @@ namespace seiche::app
       {
         dealii::TimerOutput::Scope t(timer, "meshing");
         groups = fe::read_mesh<dim>(config.mesh_file, params, context.output_directory,
-                                    "mesh_level_" + std::to_string(level) + ".msh", triangulation);
+                                    "mesh_level_" + std::to_string(level) + ".msh", triangulation,
+                                    size_field);
       }
       result.n_cells = triangulation.n_active_cells();
+      {
+        const std::vector<double> h = fe::cell_sizes(triangulation);
+        result.smallest_cell        = *std::min_element(h.begin(), h.end());
+        result.largest_cell         = *std::max_element(h.begin(), h.end());
+      }
 
       typename fe::ElasticityProblem<dim>::Settings settings;
       settings.solver                     = config.fe_settings.solver;
@@ -352,11 +493,11 @@ namespace seiche::app
             rigid.push_back(l.surface);
       problem.setup_system(config.supports, rigid);
       result.n_dofs = problem.get_dof_handler().n_dofs();
-      std::cout << "  mesh level " << level << ": size " << result.mesh_size << " m, "
+      std::cout << "  mesh level " << level << ": size " << result.mesh_size << " m (cells "
+                << result.smallest_cell << " to " << result.largest_cell << " m), "
                 << result.n_cells << " cells, " << result.n_dofs << " DoFs" << std::endl;
       problem.assemble_system();
 
-      std::vector<std::pair<double, std::string>> pvd;
       for (unsigned c = 0; c < config.load_cases.size(); ++c)
         {
           const auto &lc = config.load_cases[c].load_case;
@@ -369,14 +510,51 @@ namespace seiche::app
                     << " MPa (load introduction), "
                     << r.solution.peak_body_nodal_average.von_mises / 1e6
                     << " MPa (body, nodal average)" << std::endl;
-          if (write_output)
-            {
-              const std::string name = "loadcase_" + std::to_string(c + 1) + ".vtu";
-              problem.output_results(r.solution, context.output_directory / name);
-              pvd.emplace_back(c + 1, name);
-            }
           result.cases.push_back(std::move(r));
         }
+      const bool last = series_finished(levels, result);
+      if (config.refinement == Refinement::stress_focused && !last)
+        {
+          // The next mesh: the indicator of every load case against its reference stress, so
+          // that each case's peak is resolved in proportion to its margin; the target falls
+          // by ratio^p per step from the first mesh's largest value (the hot spots' size
+          // shrinks by the ratio).
+          dealii::TimerOutput::Scope t(timer, "size field");
+          fe::StressErrorIndicator  indicator;
+          const std::vector<double> reference = reference_stresses(result);
+          for (unsigned c = 0; c < result.cases.size(); ++c)
+            if (reference[c] > 0)
+              fe::combine_maximum(indicator, fe::stress_error_indicator(problem, result.cases[c].solution.displacement,
+                                                                        reference[c]));
+          if (indicator.values.empty())
+            throw std::runtime_error("Mesh/Refinement: no load case stresses the body, so there is no "
+                                     "stress to focus the mesh on");
+          const auto largest = std::max_element(indicator.values.begin(), indicator.values.end());
+          result.max_indicator = *largest;
+          auto largest_cell = triangulation.begin_active();
+          std::advance(largest_cell, largest - indicator.values.begin());
+          if (level == 0)
+            initial_indicator = result.max_indicator;
+          fe::SizeFieldSettings s;
+          s.degree   = config.fe_settings.degree;
+          s.target   = initial_indicator * std::pow(config.refinement_ratio, s.degree * (level + 1.0));
+          s.min_size = config.mesh_size * config.min_size_factor;
+          s.max_size = first_size;
+          result.next_size_field = fe::stress_focused_size_field(triangulation, indicator, s);
+          std::cout << "    stress error indicator: largest " << result.max_indicator << " (at "
+                    << largest_cell->center() << "), target "
+                    << s.target << "; next sizes " << result.next_size_field->min_size() << " to "
+                    << result.next_size_field->max_size() << " m" << std::endl;
+        }
+      const bool write_output = last && config.write_vtu;
+      std::vector<std::pair<double, std::string>> pvd;
+      if (write_output)
+        for (unsigned c = 0; c < config.load_cases.size(); ++c)
+          {
+            const std::string name = "loadcase_" + std::to_string(c + 1) + ".vtu";
+            problem.output_results(result.cases[c].solution, context.output_directory / name);
+            pvd.emplace_back(c + 1, name);
+          }
       if (write_output)
         {
           io::AtomicOutputFile out(context.output_directory / "loadcases.pvd");
@@ -391,6 +569,7 @@ namespace seiche::app
       for (const unsigned it : result.cg_iterations)
         std::cout << ' ' << it;
       std::cout << std::endl;
+      result.wall_time = level_timer.wall_time();
       return result;
     }
 
@@ -398,13 +577,17 @@ namespace seiche::app
     {
       const dealii::Timer run_timer; // wall and process CPU time of the whole series
       std::vector<LevelResult> levels;
-      for (unsigned level = 0; level < config.mesh_size_factors.size(); ++level)
+      bool                     finished = false;
+      while (!finished)
         {
-          const bool finest = level + 1 == config.mesh_size_factors.size();
-          if (config.dimension == 2)
-            levels.push_back(solve_level<2>(context, level, finest && config.write_vtu));
-          else
-            levels.push_back(solve_level<3>(context, level, finest && config.write_vtu));
+          const fe::MeshSizeField *field =
+            levels.empty() || !levels.back().next_size_field ? nullptr : &*levels.back().next_size_field;
+          LevelResult level = config.dimension == 2 ? solve_level<2>(context, levels, field)
+                                                    : solve_level<3>(context, levels, field);
+          finished          = series_finished(levels, level);
+          if (!levels.empty())
+            levels.back().next_size_field.reset(); // used: free its memory
+          levels.push_back(std::move(level));
         }
       write_report(context, levels, run_timer.wall_time(), run_timer.cpu_time());
     }
@@ -453,9 +636,12 @@ namespace seiche::app
             series.push_back({{"mesh_size_m", l.mesh_size},
                               {"n_dofs", l.n_dofs},
                               {"max_von_mises_Pa", l.cases[c].solution.peak_body.von_mises},
+                              {"max_von_mises_nodal_average_Pa",
+                               l.cases[c].solution.peak_body_nodal_average.von_mises},
                               {"load_introduction_peak_Pa",
                                l.cases[c].solution.peak_load_introduction.von_mises},
-                              {"cg_iterations", l.cg_iterations}});
+                              {"cg_iterations", l.cg_iterations},
+                              {"wall_time_s", l.wall_time}});
           nlohmann::json reactions = nlohmann::json::object();
           for (const auto &[surface, w] : finest.cases[c].solution.surface_wrenches)
             reactions[surface] = {{"force_N", w.force}, {"moment_Nm", w.moment},
@@ -491,6 +677,37 @@ namespace seiche::app
         overall.add_check("load case '" + config.load_cases[c].load_case.name + "'",
                           verdicts[c].stress_ok);
       const bool all_pass = overall.pass();
+
+      // The series itself: per mesh its size, DoFs, time and the governing case's peaks.
+      nlohmann::json mesh_series = nlohmann::json::array();
+      for (unsigned i = 0; i < levels.size(); ++i)
+        {
+          const auto &l = levels[i];
+          nlohmann::json peaks = nlohmann::json::array(), nodal = nlohmann::json::array();
+          for (const auto &c : l.cases)
+            {
+              peaks.push_back(c.solution.peak_body.von_mises);
+              nodal.push_back(c.solution.peak_body_nodal_average.von_mises);
+            }
+          mesh_series.push_back({{"step", i},
+                                 {"mesh_size_m", l.mesh_size},
+                                 {"smallest_cell_size_m", l.smallest_cell},
+                                 {"largest_cell_size_m", l.largest_cell},
+                                 {"n_cells", l.n_cells},
+                                 {"n_dofs", l.n_dofs},
+                                 {"wall_time_s", l.wall_time},
+                                 {"max_von_mises_Pa", l.cases[governing].solution.peak_body.von_mises},
+                                 {"max_von_mises_nodal_average_Pa",
+                                  l.cases[governing].solution.peak_body_nodal_average.von_mises},
+                                 {"max_von_mises_by_load_case_Pa", peaks},
+                                 {"max_von_mises_nodal_average_by_load_case_Pa", nodal},
+                                 {"max_stress_error_indicator",
+                                  l.max_indicator > 0 ? nlohmann::json(l.max_indicator) : nlohmann::json(nullptr)}});
+        }
+      const bool   stress_focused = config.refinement == Refinement::stress_focused;
+      const double last_change    = levels.size() > 1 ?
+                                      peak_change(levels[levels.size() - 2], levels.back()) :
+                                      std::numeric_limits<double>::quiet_NaN();
       nlohmann::json summary = {
         {"scene", "load-cell static"},
         {"governing_load_case", config.load_cases[governing].load_case.name},
@@ -511,6 +728,12 @@ namespace seiche::app
         {"n_dofs", finest.n_dofs},
         {"finite_element_degree", config.fe_settings.degree},
         {"load_cases", cases},
+        {"mesh_refinement", stress_focused ? "stress focused" : "uniform"},
+        {"peak_tolerance", stress_focused ? nlohmann::json(config.peak_tolerance) : nlohmann::json(nullptr)},
+        {"mesh_series_peak_change", std::isnan(last_change) ? nlohmann::json(nullptr) : nlohmann::json(last_change)},
+        {"mesh_series_converged", stress_focused ? nlohmann::json(last_change < config.peak_tolerance)
+                                                 : nlohmann::json(nullptr)},
+        {"mesh_series", mesh_series},
         {"timing_s", finest.seconds},
         {"wall_time_s", wall_time},
         {"peak_resident_memory_bytes", peak_resident_memory_bytes()},
@@ -602,15 +825,32 @@ namespace seiche::app
       report.table({"load case", "load-introduction peak σ_vm over the mesh series (MPa)"}, rows);
 
       report.heading(2, "Mesh convergence");
-      std::vector<std::string> header = {"mesh size (m)", "cells", "DoFs"};
+      if (stress_focused)
+        report.paragraph("Stress-focused series: each mesh after the first is the geometry remeshed "
+                         "on a size field from the previous solution's recovery-based (Zienkiewicz–Zhu) "
+                         "stress error indicator, refined by " + format_number(config.refinement_ratio, 4) +
+                         " per step where it is largest. " +
+                         (last_change < config.peak_tolerance ?
+                            "Converged: the governing peak changed by " + format_number(last_change * 100, 3) +
+                              " % on the last step, below the " + format_number(config.peak_tolerance * 100, 3) +
+                              " % tolerance." :
+                            "**Not converged**: the last step changed the governing peak by " +
+                              format_number(last_change * 100, 3) + " % (tolerance " +
+                              format_number(config.peak_tolerance * 100, 3) +
+                              " %); the series stopped at its step or DoF limit.") +
+                         " The mesh size column gives the largest target size, the cell sizes the "
+                         "range of mean edge lengths.");
+      std::vector<std::string> header = {"mesh size (m)", "cell sizes (m)", "cells", "DoFs", "wall time (s)"};
       for (const auto &lc : config.load_cases)
         header.push_back(lc.load_case.name + " (MPa)");
       header.push_back("CG iterations of each solve");
       rows.clear();
       for (const auto &l : levels)
         {
-          std::vector<std::string> row = {format_number(l.mesh_size), std::to_string(l.n_cells),
-                                          std::to_string(l.n_dofs)};
+          std::vector<std::string> row = {format_number(l.mesh_size),
+                                          format_number(l.smallest_cell, 3) + "–" + format_number(l.largest_cell, 3),
+                                          std::to_string(l.n_cells), std::to_string(l.n_dofs),
+                                          format_number(l.wall_time, 3)};
           std::string its;
           for (const auto &c : l.cases)
             row.push_back(format_number(c.solution.peak_body.von_mises / 1e6, 5));
