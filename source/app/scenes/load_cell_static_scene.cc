@@ -830,7 +830,10 @@ namespace seiche::app
                          "on a size field from the previous solution's recovery-based (Zienkiewicz–Zhu) "
                          "stress error indicator, refined by " + format_number(config.refinement_ratio, 4) +
                          " per step where it is largest. " +
-                         (last_change < config.peak_tolerance ?
+                         (std::isnan(last_change) ?
+                            std::string("**Not converged**: the first mesh already reached 'Maximum DoFs', "
+                                        "so there is no second mesh and no band.") :
+                          last_change < config.peak_tolerance ?
                             "Converged: the governing peak changed by " + format_number(last_change * 100, 3) +
                               " % on the last step, below the " + format_number(config.peak_tolerance * 100, 3) +
                               " % tolerance." :
