@@ -58,6 +58,7 @@ int main(int argc, char **argv)
       sph.add_fluid(particles.fluid_positions, particles.fluid_densities, particles.particle_mass);
       DynamicBoundaryWall<2> wall("tank", particles.wall_positions, RigidBodyState());
       wall.set_containment(particles.inner_box);
+      wall.set_ghost_nodes(particles.wall_ghost_nodes);
       sph.add_wall_body(std::move(wall), particles.wall_densities, particles.particle_mass);
       sph.initialize(0.);
       const ElevationProbe<2> probe(Eigen::Vector2d(0.5 * L - 0.05, 0.), H);

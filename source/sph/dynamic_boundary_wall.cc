@@ -1,5 +1,7 @@
 #include <seiche/sph/dynamic_boundary_wall.h>
 
+#include <stdexcept>
+
 namespace seiche::sph
 {
   template <int dim>
@@ -10,6 +12,17 @@ namespace seiche::sph
     , reference(std::move(body_frame_positions))
     , set_state_value(state)
   {}
+
+  template <int dim>
+  void DynamicBoundaryWall<dim>::set_ghost_nodes(std::vector<Point> body_frame_ghost_nodes)
+  {
+    if (body_frame_ghost_nodes.size() != reference.size())
+      throw std::invalid_argument("wall body '" + body_name + "': " +
+                                  std::to_string(body_frame_ghost_nodes.size()) +
+                                  " ghost nodes given for " + std::to_string(reference.size()) +
+                                  " wall particles (one per particle needed)");
+    ghosts = std::move(body_frame_ghost_nodes);
+  }
 
   template <int dim>
   void DynamicBoundaryWall<dim>::set_prescribed_motion(std::function<RigidBodyState(double)> motion)

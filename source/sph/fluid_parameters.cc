@@ -40,6 +40,8 @@ namespace seiche::sph
             "'minimum time step fraction' must lie in (0, 1)", min_time_step_fraction);
     require(penetration_tolerance > 0, "'penetration tolerance' must be positive",
             penetration_tolerance);
+    require(wall_boundary == WallBoundary::dbc || wall_boundary == WallBoundary::mdbc,
+            "'wall boundary' must be DBC or mDBC", double(static_cast<int>(wall_boundary)));
     require(max_excluded_fraction >= 0 && max_excluded_fraction < 1,
             "'maximum excluded fraction' must lie in [0, 1)", max_excluded_fraction);
   }

@@ -18,6 +18,7 @@ namespace seiche::sph
     fluid.add_fluid(world, particles.fluid_densities, particles.particle_mass);
     DynamicBoundaryWall<dim> walls("tank", particles.wall_positions, tank_state);
     walls.set_containment(particles.inner_box);
+    walls.set_ghost_nodes(particles.wall_ghost_nodes);
     const unsigned b = fluid.add_wall_body(std::move(walls), particles.wall_densities,
                                            particles.particle_mass);
     fluid.set_domain(from_3d<dim>(domain.min()), from_3d<dim>(domain.max()));

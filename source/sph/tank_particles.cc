@@ -133,8 +133,11 @@ namespace seiche::sph
       }
     for (const auto &i : wall_index)
       {
-        out.wall_positions.push_back(point_of(i));
+        const Point x = point_of(i);
+        out.wall_positions.push_back(x);
         out.wall_densities.push_back(density_at(i));
+        const Point nearest = x.cwiseMax(out.inner_box.min()).cwiseMin(out.inner_box.max());
+        out.wall_ghost_nodes.push_back(2. * nearest - x);
       }
     return out;
   }

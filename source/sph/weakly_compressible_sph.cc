@@ -107,6 +107,10 @@ namespace seiche::sph
       throw std::invalid_argument("add_wall_body: as many densities as wall particles are needed");
     if (initialized)
       throw std::logic_error("add_wall_body: bodies must be added before initialize()");
+    if (prm.wall_boundary == WallBoundary::mdbc &&
+        wall.ghost_nodes().size() != wall.reference_positions().size())
+      throw std::invalid_argument("add_wall_body: mDBC needs a ghost node per wall particle of '" +
+                                  wall.name() + "' (DynamicBoundaryWall::set_ghost_nodes)");
     const int b = int(bodies.size());
     for (std::size_t k = 0; k < densities.size(); ++k)
       {
@@ -352,6 +356,104 @@ namespace seiche::sph
     return bodies.empty() ? Eigen::Vector3d::Zero() : bodies[0].acceleration_at(time);
   }
 
+  // ---- Modified dynamic boundary conditions (mDBC; English et al. 2022, §2.2) ----
+  //
+  // Each wall particle w has a ghost node g mirrored into the fluid across the boundary
+  // interface (DynamicBoundaryWall::ghost_nodes). At g the density and its gradient are
+  // interpolated from the fluid particles j by the first-order kernel-corrected sum (Liu and
+  // Liu 2006): from ρ_j ≈ ρ_g + (x_j − x_g)·∇ρ_g tested with V_j W_gj and V_j ∇_g W_gj,
+  //   Σ_j V_j [W; ∇W] [1, (x_j − x_g)ᵀ] [ρ_g; ∇ρ_g] = Σ_j m_j [W; ∇W],
+  // a (dim+1)² system. The wall particle then takes ρ_w = ρ_g + (x_w − x_g)·∇ρ_g, which
+  // continues the fluid's hydrostatic gradient into the wall instead of the DBC continuity
+  // update, so the wall's pressure balances the fluid without the DBC gap. Where the system
+  // is ill-conditioned (few fluid neighbours on one side) the Shepard value Σ m_j W / Σ V_j W
+  // is used; a wall particle whose ghost sees no fluid gets ρ0. The wall's velocity stays the
+  // body's (no-slip through the viscosity, as DBC).
+  namespace
+  {
+    /// |det| below this falls back to the Shepard value; the matrix is dimensionless (its
+    /// entries scale as 1, h and 1/h in a pattern whose determinant is h-free). DualSPHysics'
+    /// first-order limit is the same 1e-3.
+    constexpr double mdbc_determinant_threshold = 1e-3;
+  } // namespace
+
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::mdbc_wall_densities(
+    const std::array<std::vector<double>, dim> &x, std::vector<double> &r,
+    const std::vector<float> &mass, const std::vector<std::int32_t> &body,
+    const std::vector<std::int32_t> &slot, const std::vector<RigidBodyState> &states)
+  {
+    if (prm.wall_boundary != WallBoundary::mdbc)
+      return;
+    if (prm.kernel == KernelType::wendland)
+      mdbc_wall_densities_with(WendlandKernel<dim>(h), x, r, mass, body, slot, states);
+    else
+      mdbc_wall_densities_with(CubicSplineKernel<dim>(h), x, r, mass, body, slot, states);
+  }
+
+  // Every wall particle's sums run over its ghost's neighbour block in cell order, on any
+  // thread: the result does not depend on the thread count. Only wall densities are written
+  // and only fluid ones read, so the threads share nothing; the barrier at the end lets the
+  // mirrors read them.
+  template <int dim>
+  template <class Kernel>
+  void WeaklyCompressibleSPH<dim>::mdbc_wall_densities_with(
+    const Kernel &kernel, const std::array<std::vector<double>, dim> &x, std::vector<double> &r,
+    const std::vector<float> &mass, const std::vector<std::int32_t> &body,
+    const std::vector<std::int32_t> &slot, const std::vector<RigidBodyState> &states)
+  {
+    using Matrix = Eigen::Matrix<double, dim + 1, dim + 1>;
+    using Vector = Eigen::Matrix<double, dim + 1, 1>;
+    const std::size_t n        = r.size();
+    const double      support2 = 4. * h * h, inv_h = 1. / h;
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        if (body[i] < 0)
+          continue;
+        const Point g = DynamicBoundaryWall<dim>::world_point(
+          states[body[i]], bodies[body[i]].ghost_nodes()[slot[i]]);
+        Matrix a = Matrix::Zero();
+        Vector b = Vector::Zero();
+        cells.for_each_neighbour_range(
+          cells.cell_containing(g.data()), [&](const std::uint32_t first, const std::uint32_t last) {
+            for (std::uint32_t j = first; j < last; ++j)
+              {
+                if (body[j] >= 0)
+                  continue;
+                Point d; // x_j − x_g
+                for (int k = 0; k < dim; ++k)
+                  d[k] = x[k][j] - g[k];
+                const double r2 = d.squaredNorm();
+                if (!(r2 < support2))
+                  continue;
+                const double q = std::sqrt(r2) * inv_h;
+                // Test functions W and ∇_g W = F(q) (x_g − x_j).
+                Vector test, row;
+                test[0] = kernel.value(q);
+                test.template tail<dim>() = -kernel.gradient_factor(q) * d;
+                row[0]                    = 1.;
+                row.template tail<dim>()  = d;
+                a.noalias() += (double(mass[j]) / r[j]) * test * row.transpose();
+                b += double(mass[j]) * test;
+              }
+          });
+        double rho_w = prm.reference_density;
+        if (std::abs(a.determinant()) >= mdbc_determinant_threshold)
+          {
+            const Vector s = a.inverse() * b; // ρ_g, ∇ρ_g
+            Point        w_minus_g;
+            for (int k = 0; k < dim; ++k)
+              w_minus_g[k] = x[k][i] - g[k];
+            rho_w = s[0] + w_minus_g.dot(s.template tail<dim>());
+          }
+        else if (a(0, 0) > 0)
+          rho_w = b[0] / a(0, 0);
+        r[i] = rho_w;
+      }
+  }
+  // ---- end of mDBC ----
+
   template <int dim>
   unsigned int WeaklyCompressibleSPH<dim>::team_size() const
   {
@@ -398,6 +500,7 @@ namespace seiche::sph
     reset_totals(team);
 #pragma omp parallel num_threads(team)
     {
+      mdbc_wall_densities(pos, rho, m, body_of, wall_slot, placed_states);
       mirror(pos, vel, rho, m, body_of);
       pair_loop(tank_acceleration, false);
     }
@@ -673,14 +776,16 @@ namespace seiche::sph
       bodies[b].record_wrench(w[b], dt);
   }
 
-  // One step in one parallel region with eight barriers, when no guard fires (else the step
+  // One step in one parallel region with eight barriers (ten with mDBC), when no guard fires (else the step
   // ends with the serial exclusion, the sort and the evaluation):
   //   predictor, walls at t + dt/2                                   (static)      | barrier
+  //   mDBC only: wall densities from the ghost nodes                 (static)      | barrier
   //   mirrors                                                        (static)      | barrier
   //   rates at t + dt/2                                              (guided)      | barrier
   //   per chunk: wrench, corrector, walls at t + dt, guards, binning (own range)   | barrier
   //   prefix sums of the cell counts, occupied cells                               | 2 barriers
   //   sorted copies                                                  (own range)   | barrier
+  //   mDBC only: wall densities from the ghost nodes                 (static)      | barrier
   //   mirrors                                                        (static)      | barrier
   //   rates at t + dt                                                (guided)      | end
   // Every result is that of the serial code: the sort is stable, each particle's sums run in
@@ -749,6 +854,7 @@ namespace seiche::sph
                 place_wall_particle(i, half);
             }
         }
+      mdbc_wall_densities(pos, rho, m, body_of, wall_slot, half);
       mirror(pos, vel, rho, m, body_of);
       pair_loop(acc_half, true);
 
@@ -813,6 +919,7 @@ namespace seiche::sph
             copy_particle(i, cells.place(thread, i));
           // The sorted state is in pos0 …, swapped in once the region ends.
 #pragma omp barrier
+          mdbc_wall_densities(pos0, rho0, m0, body_of0, wall_slot0, end);
           mirror(pos0, vel0, rho0, m0, body_of0);
           pair_loop(acc_end, false);
           if (thread == 0)

@@ -23,3 +23,5 @@ seiche_add_test(NAME sph_thread_count_tuner SOURCES thread_count_tuner_test.cc
   LIBRARIES seiche_sph TIMEOUT 60)
 seiche_add_test(NAME sph_thread_independence SOURCES thread_independence_test.cc
   LIBRARIES seiche_sph TIMEOUT 300)
+seiche_add_test(NAME sph_modified_dynamic_boundary SOURCES modified_dynamic_boundary_test.cc
+  LIBRARIES seiche_sph TIMEOUT 300)

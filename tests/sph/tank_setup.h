@@ -24,6 +24,7 @@ namespace seiche::sph::test_support
     sph->add_fluid(fluid, particles.fluid_densities, particles.particle_mass);
     DynamicBoundaryWall<dim> wall("tank", particles.wall_positions, initial);
     wall.set_containment(particles.inner_box);
+    wall.set_ghost_nodes(particles.wall_ghost_nodes);
     sph->add_wall_body(std::move(wall), particles.wall_densities, particles.particle_mass);
     Eigen::Matrix<double, dim, 1> lo = particles.inner_box.min(), hi = particles.inner_box.max();
     lo.array() -= domain_margin;

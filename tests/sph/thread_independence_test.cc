@@ -1,7 +1,7 @@
 // A step's results do not depend on the thread count (WeaklyCompressibleSPH::step): the same
 // dam break in a swaying, rolling tank on 1, 2 and 3 threads, and on the adaptive count, gives
-// the same particles, bit for bit, and the same wrench to round-off (summed per chunk of
-// particles in a fixed order, so in fact bit for bit too).
+// the same particles, bit for bit, with DBC and with mDBC walls, and the same wrench to
+// round-off (summed per chunk of particles in a fixed order, so in fact bit for bit too).
 #include <seiche/base/physical_constants.h>
 
 #include <gtest/gtest.h>
@@ -23,13 +23,14 @@ namespace
     double              time = 0;
   };
 
-  Outcome run(const int threads, const bool adaptive)
+  Outcome run(const int threads, const bool adaptive, const WallBoundary wall)
   {
     omp_set_num_threads(threads);
     const double    g = seiche::physical_constants::gravity;
     FluidParameters prm;
     prm.particle_spacing = 0.004;
     prm.speed_of_sound   = 10. * std::sqrt(g * 0.2);
+    prm.wall_boundary    = wall;
     RectangularTank tank;
     tank.length = 0.6;
     tank.height = 0.4;
@@ -68,19 +69,23 @@ namespace
 
 TEST(ThreadIndependence, SameResultsOnAnyThreadCount)
 {
-  const int  saved     = omp_get_max_threads();
-  const auto reference = run(1, false);
-  for (const auto &[threads, adaptive] : {std::pair{2, false}, {3, false}, {2, true}})
+  const int saved = omp_get_max_threads();
+  // DBC, and mDBC with its ghost-node interpolation in the step's region.
+  for (const WallBoundary wall : {WallBoundary::dbc, WallBoundary::mdbc})
     {
-      const auto other = run(threads, adaptive);
-      EXPECT_EQ(other.time, reference.time) << threads << " threads";
-      ASSERT_EQ(other.state.size(), reference.state.size());
-      std::size_t differing = 0;
-      for (std::size_t k = 0; k < reference.state.size(); ++k)
-        differing += other.state[k] != reference.state[k];
-      EXPECT_EQ(differing, 0u) << threads << " threads";
-      EXPECT_EQ(other.wrench.force, reference.wrench.force) << threads << " threads";
-      EXPECT_EQ(other.wrench.moment, reference.wrench.moment) << threads << " threads";
+      const auto reference = run(1, false, wall);
+      for (const auto &[threads, adaptive] : {std::pair{2, false}, {3, false}, {2, true}})
+        {
+          const auto other = run(threads, adaptive, wall);
+          EXPECT_EQ(other.time, reference.time) << threads << " threads";
+          ASSERT_EQ(other.state.size(), reference.state.size());
+          std::size_t differing = 0;
+          for (std::size_t k = 0; k < reference.state.size(); ++k)
+            differing += other.state[k] != reference.state[k];
+          EXPECT_EQ(differing, 0u) << threads << " threads";
+          EXPECT_EQ(other.wrench.force, reference.wrench.force) << threads << " threads";
+          EXPECT_EQ(other.wrench.moment, reference.wrench.moment) << threads << " threads";
+        }
     }
   omp_set_num_threads(saved);
 }

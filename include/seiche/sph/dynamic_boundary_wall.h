@@ -53,6 +53,15 @@ namespace seiche::sph
 
     const std::vector<Point> &reference_positions() const { return reference; }
 
+    /// The ghost nodes of the modified DBC (English et al. 2022), one per wall particle, in
+    /// the body frame: each wall particle mirrored into the fluid across the boundary
+    /// interface, x_g = x_w + 2 (distance to the interface) n with n the inward normal (at a
+    /// corner the reflection through the corner, n diagonal). Only FluidParameters::
+    /// WallBoundary::mdbc uses them; throws std::invalid_argument unless there is one per
+    /// wall particle.
+    void set_ghost_nodes(std::vector<Point> body_frame_ghost_nodes);
+    const std::vector<Point> &ghost_nodes() const { return ghosts; }
+
     /// World position and velocity of a body-frame point for a given body state.
     static Point world_point(const RigidBodyState &s, const Point &body_point);
     static Point world_velocity(const RigidBodyState &s, const Point &world_position);
@@ -71,6 +80,7 @@ namespace seiche::sph
   private:
     std::string                            body_name;
     std::vector<Point>                     reference;
+    std::vector<Point>                     ghosts;
     std::function<RigidBodyState(double)>  prescribed;
     double                                 set_time = 0;
     RigidBodyState                         set_state_value;

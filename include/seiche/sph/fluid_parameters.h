@@ -19,6 +19,18 @@ namespace seiche::sph
     fourtakas ///< Fourtakas et al. (2019): the hydrostatic density difference removed
   };
 
+  /// How the wall particles get their density.
+  enum class WallBoundary
+  {
+    /// Dynamic boundary conditions (Crespo et al. 2007): the continuity equation, as fluid,
+    /// clamped at ρ0; the fluid keeps a gap of about 1.5h from the wall.
+    dbc,
+    /// Modified DBC (English et al. 2022): each wall particle takes the density extrapolated
+    /// from its ghost node inside the fluid, interpolated there with the first-order
+    /// kernel-corrected SPH sum over the fluid; the gap closes to about Δx/2.
+    mdbc
+  };
+
   /// Weak compressibility holds while the flow's Mach number max|v|/c0 stays below this: the
   /// density errors go as Ma², 1 % at 0.1 (Monaghan 1994, J. Comput. Phys. 110).
   constexpr double max_mach_number = 0.1;
@@ -36,6 +48,8 @@ namespace seiche::sph
     double reference_density = 1000.; ///< ρ0 (kg/m³)
     double speed_of_sound    = 20.;   ///< c0 (m/s)
     double gamma             = 7.;
+
+    WallBoundary wall_boundary = WallBoundary::dbc;
 
     DensityDiffusion density_diffusion = DensityDiffusion::fourtakas;
     double           delta             = 0.1;  ///< δ of the density diffusion term

@@ -48,6 +48,11 @@ namespace seiche::sph
     using Point = Eigen::Matrix<double, dim, 1>;
     std::vector<Point>  fluid_positions, wall_positions; ///< tank frame
     std::vector<double> fluid_densities, wall_densities;
+    /// Per wall particle, its mDBC ghost node (DynamicBoundaryWall::set_ghost_nodes): the
+    /// boundary interface is the inner box, Δx/2 beyond the innermost wall layer, and the
+    /// ghost is the wall particle reflected through the nearest point of that box (a face,
+    /// or at edges and corners the edge or corner itself: the normal points diagonally).
+    std::vector<Point>  wall_ghost_nodes;
     double              particle_mass = 0; ///< ρ0 × lattice cell volume (per unit breadth in 2-D)
     Point               spacing;           ///< lattice spacing per axis, ≈ Δx, fitting the tank
     Eigen::AlignedBox<double, dim> inner_box;

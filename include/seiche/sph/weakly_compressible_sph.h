@@ -70,6 +70,8 @@ namespace seiche::sph
     /// A wall body; returns its index. Densities are those of its particles at the start.
     /// The first body added is the tank: its acceleration enters the hydrostatic correction
     /// of the Fourtakas diffusion (DensityDiffusion::fourtakas).
+    /// With FluidParameters::WallBoundary::mdbc the body needs its ghost nodes
+    /// (DynamicBoundaryWall::set_ghost_nodes).
     unsigned int add_wall_body(DynamicBoundaryWall<dim> body, const std::vector<double> &densities,
                                double mass);
 
@@ -183,6 +185,20 @@ namespace seiche::sph
     void pair_loop(const Eigen::Vector3d &tank_acc, bool end_with_barrier);
     template <class Kernel>
     void pair_loop_with(const Kernel &kernel, const Eigen::Vector3d &tank_acc);
+    /// mDBC (FluidParameters::WallBoundary::mdbc; nothing with DBC): the densities of the
+    /// wall particles of the given arrays, from their ghost nodes at the bodies' `states`,
+    /// interpolated over the fluid particles of the same arrays (the cells must be those of
+    /// these arrays). In a region; ends with a barrier (under mDBC).
+    void mdbc_wall_densities(const std::array<std::vector<double>, dim> &x, std::vector<double> &r,
+                             const std::vector<float> &mass, const std::vector<std::int32_t> &body,
+                             const std::vector<std::int32_t>   &slot,
+                             const std::vector<RigidBodyState> &states);
+    template <class Kernel>
+    void mdbc_wall_densities_with(const Kernel &kernel, const std::array<std::vector<double>, dim> &x,
+                                  std::vector<double> &r, const std::vector<float> &mass,
+                                  const std::vector<std::int32_t>   &body,
+                                  const std::vector<std::int32_t>   &slot,
+                                  const std::vector<RigidBodyState> &states);
     /// The wrench of the wall particles of chunk k on each body, about the bodies' origins.
     void wrench_chunk(std::size_t k, const std::vector<RigidBodyState> &states);
     /// The sum of the chunks' wrenches, recorded with weight dt (eq. 15).

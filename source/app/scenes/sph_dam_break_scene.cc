@@ -143,6 +143,7 @@ namespace seiche::app
         sph::DynamicBoundaryWall<2> tank_body("tank", particles.wall_positions,
                                               sph::RigidBodyState());
         tank_body.set_containment(particles.inner_box);
+        tank_body.set_ghost_nodes(particles.wall_ghost_nodes);
         sph.add_wall_body(std::move(tank_body), particles.wall_densities,
                           particles.particle_mass);
         const double margin = 0.1 * tank.length;

@@ -52,6 +52,11 @@ namespace seiche::app::sph_scene
     prm.declare_entry("Density diffusion", "fourtakas", Selection("fourtakas|molteni|none"),
                       "delta-SPH term of the continuity equation: Fourtakas (keeps "
                       "hydrostatics), Molteni-Colagrossi (paper eq. 5) or none.");
+    prm.declare_entry("Wall boundary", "DBC", Selection("DBC|mDBC"),
+                      "Density of the wall particles: DBC (Crespo et al. 2007, the continuity "
+                      "equation; the fluid keeps a gap of about 1.5 h from the walls) or mDBC "
+                      "(English et al. 2022: extrapolated from a ghost node mirrored into the "
+                      "fluid, first-order kernel-corrected; the gap closes to about dx/2).");
     prm.declare_entry("Delta", "0.1", Double(), "delta of the density diffusion term.");
     prm.declare_entry("Artificial viscosity", "0.01", Double(), "Monaghan's alpha.");
     prm.declare_entry("CFL", "0.2", Double(),
@@ -106,6 +111,8 @@ namespace seiche::app::sph_scene
     p.density_diffusion = diffusion == "fourtakas" ? sph::DensityDiffusion::fourtakas :
                           diffusion == "molteni"   ? sph::DensityDiffusion::molteni :
                                                      sph::DensityDiffusion::none;
+    p.wall_boundary =
+      prm.get("Wall boundary") == "mDBC" ? sph::WallBoundary::mdbc : sph::WallBoundary::dbc;
     p.delta                  = prm.get_double("Delta");
     p.alpha                  = prm.get_double("Artificial viscosity");
     p.cfl                    = prm.get_double("CFL");

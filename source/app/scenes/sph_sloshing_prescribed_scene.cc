@@ -210,6 +210,7 @@ namespace seiche::app
         sph.add_fluid(fluid_world, particles.fluid_densities, particles.particle_mass);
         sph::DynamicBoundaryWall<dim> tank_body("tank", particles.wall_positions, start);
         tank_body.set_containment(particles.inner_box);
+        tank_body.set_ghost_nodes(particles.wall_ghost_nodes);
         tank_body.set_prescribed_motion(motion);
         sph.add_wall_body(std::move(tank_body), particles.wall_densities,
                           particles.particle_mass);

@@ -1,0 +1,151 @@
+// Water at rest in a 2-D tank with DBC and with mDBC walls (English et al. 2022): the pressure
+// a sensor on the bottom reads (the kernel interpolation of the fluid's pressure at the
+// boundary interface) against the hydrostatic ρ0 g d, d the depth of the water's volume
+// (doc/validation.md §2; the force balance makes it the bottom's pressure whatever the
+// particles' arrangement), and the gap between the fluid and the wall: the height of the
+// lowest fluid layer above the interface less the lattice's own Δx/2.
+#include <seiche/base/physical_constants.h>
+#include <seiche/sph/probes.h>
+#include <seiche/sph/tank_particles.h>
+#include <seiche/sph/weakly_compressible_sph.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+using namespace seiche::sph;
+
+namespace
+{
+  constexpr double depth = 0.2, rho0 = 1000., g = seiche::physical_constants::gravity;
+  constexpr double dx = 0.01, p_bottom = rho0 * g * depth;
+
+  struct Settled
+  {
+    double gap           = 0; ///< lowest fluid layer above the interface, less Δx/2 (m)
+    double bottom_probe  = 0; ///< mean pressure read at the bottom's interface point (Pa)
+  };
+
+  /// The water `depth` deep, released `drop` above the bottom (0: resting on it, hydrostatic
+  /// from the start), averaged over [settle, end] in steps of 0.1 s.
+  Settled still_water(const WallBoundary wall, const double drop, const double settle,
+                      const double end)
+  {
+    FluidParameters prm;
+    prm.particle_spacing = dx;
+    prm.speed_of_sound   = 10. * std::sqrt(g * depth);
+    prm.wall_boundary    = wall;
+    RectangularTank tank;
+    tank.length          = 0.3;
+    tank.height          = 0.3;
+    const auto particles = generate_tank_particles<2>(tank, prm, [&](const Eigen::Vector2d &p) {
+      return p[1] > drop && p[1] < depth + drop;
+    });
+    WeaklyCompressibleSPH<2> sph(prm);
+    sph.add_fluid(particles.fluid_positions, particles.fluid_densities, particles.particle_mass);
+    DynamicBoundaryWall<2> body("tank", particles.wall_positions, RigidBodyState());
+    body.set_containment(particles.inner_box);
+    body.set_ghost_nodes(particles.wall_ghost_nodes);
+    sph.add_wall_body(std::move(body), particles.wall_densities, particles.particle_mass);
+    sph.initialize(0.);
+
+    Settled s;
+    int     samples = 0;
+    for (double t = settle; t <= end + 1e-9; t += 0.1, ++samples)
+      {
+        sph.advance_to(t);
+        // The middle third of the bottom, away from the corners.
+        const auto central = [&](const std::size_t i) {
+          return sph.is_fluid(i) && std::abs(sph.position(i)[0]) < 0.05;
+        };
+        double lowest = 1e9;
+        for (std::size_t i = 0; i < sph.n_particles(); ++i)
+          if (central(i))
+            lowest = std::min(lowest, sph.position(i)[1]);
+        double      layer = 0;
+        std::size_t n     = 0;
+        for (std::size_t i = 0; i < sph.n_particles(); ++i)
+          if (central(i) && sph.position(i)[1] < lowest + 0.5 * dx)
+            {
+              layer += sph.position(i)[1];
+              ++n;
+            }
+        s.gap += layer / n - 0.5 * dx;
+        s.bottom_probe += PressureProbe<2>(Eigen::Vector2d(0., 0.)).measure(sph);
+      }
+    s.gap /= samples;
+    s.bottom_probe /= samples;
+    std::cout << (wall == WallBoundary::mdbc ? "mDBC" : "DBC") << ", drop " << drop
+              << " m: gap " << s.gap << " m, bottom pressure " << s.bottom_probe << " Pa ("
+              << 100. * (s.bottom_probe / p_bottom - 1.) << " % from rho0 g d)" << std::endl;
+    return s;
+  }
+} // namespace
+
+// Started hydrostatic on the bottom, DBC keeps the fluid where it is: no gap to close, and
+// mDBC must read the bottom pressure at least as well.
+TEST(ModifiedDynamicBoundary, HydrostaticStart)
+{
+  const Settled dbc  = still_water(WallBoundary::dbc, 0., 1., 2.);
+  const Settled mdbc = still_water(WallBoundary::mdbc, 0., 1., 2.);
+  EXPECT_LT(std::abs(mdbc.bottom_probe - p_bottom), 0.02 * p_bottom);
+  EXPECT_LE(std::abs(mdbc.bottom_probe - p_bottom),
+            std::abs(dbc.bottom_probe - p_bottom) + 0.002 * p_bottom);
+  EXPECT_LT(std::abs(mdbc.gap), 0.1 * dx);
+}
+
+// Dropped 20 mm onto the bottom, the DBC wall particles keep the density the impact gave
+// them and hold the water about h/2 off the wall; mDBC's follow the fluid and the gap closes.
+TEST(ModifiedDynamicBoundary, SettledAfterDrop)
+{
+  const Settled dbc  = still_water(WallBoundary::dbc, 0.02, 4., 6.);
+  const Settled mdbc = still_water(WallBoundary::mdbc, 0.02, 4., 6.);
+  EXPECT_LT(mdbc.gap, 0.1 * dx);
+  EXPECT_LT(mdbc.gap, 0.25 * dbc.gap);
+  EXPECT_LE(std::abs(mdbc.bottom_probe - p_bottom), std::abs(dbc.bottom_probe - p_bottom));
+  EXPECT_LT(std::abs(mdbc.bottom_probe - p_bottom), 0.06 * p_bottom);
+}
+
+// mDBC needs a ghost node per wall particle.
+TEST(ModifiedDynamicBoundary, WallWithoutGhostNodesRefused)
+{
+  FluidParameters prm;
+  prm.wall_boundary = WallBoundary::mdbc;
+  WeaklyCompressibleSPH<2> sph(prm);
+  DynamicBoundaryWall<2>   wall("tank", {Eigen::Vector2d::Zero()}, RigidBodyState());
+  EXPECT_THROW(sph.add_wall_body(wall, {rho0}, 1.), std::invalid_argument);
+  EXPECT_THROW(wall.set_ghost_nodes({}), std::invalid_argument);
+}
+
+// The ghost nodes of a tank: a bottom particle mirrored across the bottom, a corner particle
+// through the corner (the normal diagonal, English et al. 2022 Fig. 2).
+TEST(ModifiedDynamicBoundary, TankGhostNodes)
+{
+  FluidParameters prm;
+  prm.particle_spacing = 0.01;
+  RectangularTank tank;
+  tank.length          = 0.1;
+  tank.height          = 0.1;
+  const auto particles = generate_tank_particles<2>(tank, prm, 0.05);
+  ASSERT_EQ(particles.wall_ghost_nodes.size(), particles.wall_positions.size());
+  for (std::size_t k = 0; k < particles.wall_positions.size(); ++k)
+    {
+      const Eigen::Vector2d w = particles.wall_positions[k], gh = particles.wall_ghost_nodes[k];
+      const Eigen::Vector2d mid = 0.5 * (w + gh);
+      // The midpoint lies on the interface, the inner box's boundary.
+      const bool on_x = std::abs(std::abs(mid[0]) - 0.05) < 1e-12;
+      const bool on_z = std::abs(mid[1]) < 1e-12 || std::abs(mid[1] - 0.1) < 1e-12;
+      EXPECT_TRUE(on_x || on_z) << w.transpose();
+      EXPECT_TRUE(particles.inner_box.contains(gh)) << w.transpose();
+      if (std::abs(w[0]) < 0.05 && w[1] < 0)
+        {
+          EXPECT_NEAR((gh - Eigen::Vector2d(w[0], -w[1])).norm(), 0., 1e-12);
+        }
+      if (w[0] < -0.05 && w[1] < 0)
+        {
+          EXPECT_NEAR((gh - Eigen::Vector2d(-0.1 - w[0], -w[1])).norm(), 0., 1e-12);
+        }
+    }
+}
