@@ -3,7 +3,7 @@
 #   ./sph_dam_break_convergence [csv]             front error and run time against dx
 #   ./sph_stability_sweep [csv] [sway periods]    CFL, c0, alpha sweeps; long resonant sway
 #   ./sph_pair_precision [csv], ./sph_pair_precision_double [csv]   float against double pairs
-#   ./sph_free_sloshing_period [csv] [t] [dx:a0]  free mode-1 period against dx and amplitude
+#   ./sph_free_sloshing_period [csv] [t] [dx:a0[:DBC|mDBC]]  free mode-1 period against dx, amplitude, walls
 #   ./sloshing_convergence.py seiche out dx...    resonant sway P1 / force against dx, run time
 foreach(program sph_throughput sph_dam_break_convergence sph_stability_sweep sph_pair_precision
     sph_free_sloshing_period)

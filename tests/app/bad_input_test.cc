@@ -151,6 +151,10 @@ TEST(ParameterFile, PatternAndSyntaxErrorsNameFileAndLine)
   EXPECT_EQ(one_line_error(kernel),
             file.string() + ":3: Fluid/Kernel = 'gauss': expected one of 'wendland', 'cubic spline'");
 
+  const auto wall = run_sloshing_prm("wall", "subsection Fluid\n  set Wall boundary = mdbc\nend\n", file);
+  EXPECT_EQ(one_line_error(wall),
+            file.string() + ":3: Fluid/Wall boundary = 'mdbc': expected one of 'DBC', 'mDBC'");
+
   const auto range = run_sloshing_prm("range", "subsection Fluid\n  set Cells per support = 3\nend\n", file);
   EXPECT_EQ(one_line_error(range),
             file.string() + ":3: Fluid/Cells per support = '3': expected an integer in [1, 2]");

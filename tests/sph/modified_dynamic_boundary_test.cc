@@ -29,23 +29,27 @@ namespace
   };
 
   /// The water `depth` deep, released `drop` above the bottom (0: resting on it, hydrostatic
-  /// from the start), averaged over [settle, end] in steps of 0.1 s.
+  /// from the start), averaged over [settle, end] in steps of 0.1 s. The tank is 0.3 m long
+  /// and high (3-D: 0.1 m long and broad, for a short run).
+  template <int dim>
   Settled still_water(const WallBoundary wall, const double drop, const double settle,
                       const double end)
   {
+    using Point = Eigen::Matrix<double, dim, 1>;
     FluidParameters prm;
     prm.particle_spacing = dx;
     prm.speed_of_sound   = 10. * std::sqrt(g * depth);
     prm.wall_boundary    = wall;
     RectangularTank tank;
-    tank.length          = 0.3;
+    tank.length          = dim == 2 ? 0.3 : 0.1;
+    tank.breadth         = 0.1;
     tank.height          = 0.3;
-    const auto particles = generate_tank_particles<2>(tank, prm, [&](const Eigen::Vector2d &p) {
-      return p[1] > drop && p[1] < depth + drop;
+    const auto particles = generate_tank_particles<dim>(tank, prm, [&](const Point &p) {
+      return p[dim - 1] > drop && p[dim - 1] < depth + drop;
     });
-    WeaklyCompressibleSPH<2> sph(prm);
+    WeaklyCompressibleSPH<dim> sph(prm);
     sph.add_fluid(particles.fluid_positions, particles.fluid_densities, particles.particle_mass);
-    DynamicBoundaryWall<2> body("tank", particles.wall_positions, RigidBodyState());
+    DynamicBoundaryWall<dim> body("tank", particles.wall_positions, RigidBodyState());
     body.set_containment(particles.inner_box);
     body.set_ghost_nodes(particles.wall_ghost_nodes);
     sph.add_wall_body(std::move(body), particles.wall_densities, particles.particle_mass);
@@ -56,28 +60,30 @@ namespace
     for (double t = settle; t <= end + 1e-9; t += 0.1, ++samples)
       {
         sph.advance_to(t);
-        // The middle third of the bottom, away from the corners.
-        const auto central = [&](const std::size_t i) {
-          return sph.is_fluid(i) && std::abs(sph.position(i)[0]) < 0.05;
+        // The middle of the bottom, away from the walls.
+        const double half_width = dim == 2 ? 0.05 : 0.02;
+        const auto   central    = [&](const std::size_t i) {
+          return sph.is_fluid(i) &&
+                 (sph.position(i).template head<dim - 1>().array().abs() < half_width).all();
         };
         double lowest = 1e9;
         for (std::size_t i = 0; i < sph.n_particles(); ++i)
           if (central(i))
-            lowest = std::min(lowest, sph.position(i)[1]);
+            lowest = std::min(lowest, sph.position(i)[dim - 1]);
         double      layer = 0;
         std::size_t n     = 0;
         for (std::size_t i = 0; i < sph.n_particles(); ++i)
-          if (central(i) && sph.position(i)[1] < lowest + 0.5 * dx)
+          if (central(i) && sph.position(i)[dim - 1] < lowest + 0.5 * dx)
             {
-              layer += sph.position(i)[1];
+              layer += sph.position(i)[dim - 1];
               ++n;
             }
         s.gap += layer / n - 0.5 * dx;
-        s.bottom_probe += PressureProbe<2>(Eigen::Vector2d(0., 0.)).measure(sph);
+        s.bottom_probe += PressureProbe<dim>(Point::Zero()).measure(sph);
       }
     s.gap /= samples;
     s.bottom_probe /= samples;
-    std::cout << (wall == WallBoundary::mdbc ? "mDBC" : "DBC") << ", drop " << drop
+    std::cout << dim << "-D " << (wall == WallBoundary::mdbc ? "mDBC" : "DBC") << ", drop " << drop
               << " m: gap " << s.gap << " m, bottom pressure " << s.bottom_probe << " Pa ("
               << 100. * (s.bottom_probe / p_bottom - 1.) << " % from rho0 g d)" << std::endl;
     return s;
@@ -88,8 +94,8 @@ namespace
 // mDBC must read the bottom pressure at least as well.
 TEST(ModifiedDynamicBoundary, HydrostaticStart)
 {
-  const Settled dbc  = still_water(WallBoundary::dbc, 0., 1., 2.);
-  const Settled mdbc = still_water(WallBoundary::mdbc, 0., 1., 2.);
+  const Settled dbc  = still_water<2>(WallBoundary::dbc, 0., 1., 2.);
+  const Settled mdbc = still_water<2>(WallBoundary::mdbc, 0., 1., 2.);
   EXPECT_LT(std::abs(mdbc.bottom_probe - p_bottom), 0.02 * p_bottom);
   EXPECT_LE(std::abs(mdbc.bottom_probe - p_bottom),
             std::abs(dbc.bottom_probe - p_bottom) + 0.002 * p_bottom);
@@ -100,12 +106,23 @@ TEST(ModifiedDynamicBoundary, HydrostaticStart)
 // them and hold the water about h/2 off the wall; mDBC's follow the fluid and the gap closes.
 TEST(ModifiedDynamicBoundary, SettledAfterDrop)
 {
-  const Settled dbc  = still_water(WallBoundary::dbc, 0.02, 4., 6.);
-  const Settled mdbc = still_water(WallBoundary::mdbc, 0.02, 4., 6.);
+  const Settled dbc  = still_water<2>(WallBoundary::dbc, 0.02, 4., 6.);
+  const Settled mdbc = still_water<2>(WallBoundary::mdbc, 0.02, 4., 6.);
   EXPECT_LT(mdbc.gap, 0.1 * dx);
   EXPECT_LT(mdbc.gap, 0.25 * dbc.gap);
   EXPECT_LE(std::abs(mdbc.bottom_probe - p_bottom), std::abs(dbc.bottom_probe - p_bottom));
   EXPECT_LT(std::abs(mdbc.bottom_probe - p_bottom), 0.06 * p_bottom);
+}
+
+// The same in 3-D, shorter: the ghost nodes of faces, edges and corners.
+TEST(ModifiedDynamicBoundary, HydrostaticStart3d)
+{
+  const Settled dbc  = still_water<3>(WallBoundary::dbc, 0., 0.3, 0.5);
+  const Settled mdbc = still_water<3>(WallBoundary::mdbc, 0., 0.3, 0.5);
+  EXPECT_LT(std::abs(mdbc.bottom_probe - p_bottom), 0.03 * p_bottom);
+  EXPECT_LE(std::abs(mdbc.bottom_probe - p_bottom),
+            std::abs(dbc.bottom_probe - p_bottom) + 0.002 * p_bottom);
+  EXPECT_LT(std::abs(mdbc.gap), 0.1 * dx);
 }
 
 // mDBC needs a ghost node per wall particle.
