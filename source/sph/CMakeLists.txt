@@ -8,6 +8,7 @@ seiche_add_module(sph
     openmp_environment.cc
     dynamic_boundary_wall.cc
     fluid_parameters.cc
+    oscillation_fit.cc
     prescribed_sway.cc
     probes.cc
     tank_fluid.cc

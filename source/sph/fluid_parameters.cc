@@ -29,6 +29,11 @@ namespace seiche::sph
     require(gamma >= 1, "'gamma' must be at least 1", gamma);
     require(delta >= 0 && delta <= 1, "'delta' must lie in [0, 1]", delta);
     require(alpha >= 0 && alpha <= 1, "'artificial viscosity alpha' must lie in [0, 1]", alpha);
+    require(shifting_coefficient >= 0 && shifting_coefficient <= 10,
+            "'shifting coefficient' must lie in [0, 10]", shifting_coefficient);
+    require(shifting_surface_threshold >= 0 && shifting_surface_threshold < 3,
+            "'shifting surface threshold' must lie in [0, 3) (0: automatic)",
+            shifting_surface_threshold);
     require(cfl > 0 && cfl <= 1, "'CFL' must lie in (0, 1]", cfl);
     require(breadth > 0, "'breadth' must be positive", breadth);
     require(cells_per_support == 1 || cells_per_support == 2, "'cells per support' must be 1 or 2",

@@ -231,6 +231,8 @@ namespace seiche::sph
         fpos[d].resize(n_padded);
         fvel[d].resize(n_padded);
         acc[d].resize(n);
+        if (prm.particle_shifting != ParticleShifting::none)
+          shift[d].resize(n);
       }
     rho0.resize(n);
     m0.resize(n);
@@ -626,6 +628,78 @@ namespace seiche::sph
     mine.visc_max      = visc_max;
   }
 
+  // Fickian particle shifting (Lind et al. 2012, J. Comput. Phys. 231, 1499), with the
+  // diffusion coefficient of Skillen et al. (2013, Comput. Methods Appl. Mech. Engrg. 265):
+  // δr_i = −A h |v_i| dt ∇C_i, ∇C_i = Σ_j (m_j/ρ_j) ∇_i W_ij over fluid and wall neighbours,
+  // from the mid-step mirrors, applied in the corrector (as DualSPHysics does). Free surface
+  // (Mokos et al. 2017, DualSPHysics's ShiftTFS): with ∇·r_i = −Σ_j (m_j/ρ_j) r_ij·∇_i W_ij
+  // (= dim inside the fluid, about half of it at the surface), a particle below the threshold
+  // τ is not shifted and one between τ and dim by the fraction (∇·r − τ)/(dim − τ), so the
+  // surface is not pushed outwards where its kernel is truncated. |δr| is capped at 0.1 Δx
+  // (DualSPHysics's recommended limit). The values at the shifted position are not corrected
+  // by a Taylor expansion (as in DualSPHysics). Each particle's sums run over its neighbour
+  // block in one order on any thread: the result does not depend on the thread count.
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::shifting_displacements(const double dt)
+  {
+    const double support2 = 4. * h * h, self_r2 = 1e-12 * h * h;
+    const double threshold = prm.template shifting_threshold<dim>();
+    const double ramp      = double(dim) - threshold;
+    const double max_shift = 0.1 * prm.particle_spacing;
+    const double factor    = -prm.shifting_coefficient * h * dt;
+    const auto   gradient_factor = [&](const double q) {
+      return prm.kernel == KernelType::wendland ? WendlandKernel<dim>(h).gradient_factor(q) :
+                                                  CubicSplineKernel<dim>(h).gradient_factor(q);
+    };
+#pragma omp for schedule(guided, 4)
+    for (std::size_t k = 0; k < cells.n_occupied_cells(); ++k)
+      {
+        const std::uint32_t cell = cells.occupied_cell(k);
+        for (std::uint32_t i = cells.cell_begin(cell); i < cells.cell_end(cell); ++i)
+          {
+            for (int d = 0; d < dim; ++d)
+              shift[d][i] = 0.;
+            if (ffluid[i] == PairReal(0))
+              continue;
+            std::array<double, dim> grad_c{};
+            double                  div_r = 0;
+            cells.for_each_neighbour_range(cell, [&](const std::uint32_t b, const std::uint32_t e) {
+              for (std::uint32_t j = b; j < e; ++j)
+                {
+                  std::array<double, dim> r;
+                  double                  r2 = 0;
+                  for (int d = 0; d < dim; ++d)
+                    {
+                      r[d] = double(fpos[d][i]) - double(fpos[d][j]);
+                      r2 += r[d] * r[d];
+                    }
+                  if (!(r2 < support2 && r2 > self_r2))
+                    continue;
+                  const double f = double(fmass[j]) * double(finv_rho[j]) *
+                                   gradient_factor(std::sqrt(r2) / h);
+                  for (int d = 0; d < dim; ++d)
+                    grad_c[d] += f * r[d];
+                  div_r -= f * r2;
+                }
+            });
+            const double surface = std::clamp((div_r - threshold) / ramp, 0., 1.);
+            double       speed2  = 0;
+            for (int d = 0; d < dim; ++d)
+              speed2 += double(fvel[d][i]) * double(fvel[d][i]);
+            const double scale = factor * std::sqrt(speed2) * surface;
+            double       norm2 = 0;
+            for (int d = 0; d < dim; ++d)
+              {
+                shift[d][i] = scale * grad_c[d];
+                norm2 += shift[d][i] * shift[d][i];
+              }
+            if (norm2 > max_shift * max_shift)
+              for (int d = 0; d < dim; ++d)
+                shift[d][i] *= max_shift / std::sqrt(norm2);
+          }
+      }
+  }
+
   template <int dim>
   double WeaklyCompressibleSPH<dim>::stable_time_step() const
   {
@@ -751,6 +825,8 @@ namespace seiche::sph
         }
       mirror(pos, vel, rho, m, body_of);
       pair_loop(acc_half, true);
+      if (prm.particle_shifting != ParticleShifting::none)
+        shifting_displacements(dt);
 
       // Corrector with the rates at t + dt/2 (Monaghan 2005; density as in DualSPHysics), and
       // the largest fluid speed of the step for the run's Mach number; then the guards and
@@ -776,6 +852,9 @@ namespace seiche::sph
                       pos[d][i] = pos0[d][i] + 0.5 * dt * (vel[d][i] + vel0[d][i]);
                       v2 += vel[d][i] * vel[d][i];
                     }
+                  if (prm.particle_shifting != ParticleShifting::none)
+                    for (int d = 0; d < dim; ++d)
+                      pos[d][i] += shift[d][i];
                   speed2_max = std::max(speed2_max, v2);
                 }
               else

@@ -1,7 +1,7 @@
 // A step's results do not depend on the thread count (WeaklyCompressibleSPH::step): the same
 // dam break in a swaying, rolling tank on 1, 2 and 3 threads, and on the adaptive count, gives
 // the same particles, bit for bit, and the same wrench to round-off (summed per chunk of
-// particles in a fixed order, so in fact bit for bit too).
+// particles in a fixed order, so in fact bit for bit too). Likewise with particle shifting.
 #include <seiche/base/physical_constants.h>
 
 #include <gtest/gtest.h>
@@ -23,13 +23,15 @@ namespace
     double              time = 0;
   };
 
-  Outcome run(const int threads, const bool adaptive)
+  Outcome run(const int threads, const bool adaptive,
+              const ParticleShifting shifting = ParticleShifting::none)
   {
     omp_set_num_threads(threads);
     const double    g = seiche::physical_constants::gravity;
     FluidParameters prm;
     prm.particle_spacing = 0.004;
     prm.speed_of_sound   = 10. * std::sqrt(g * 0.2);
+    prm.particle_shifting = shifting;
     RectangularTank tank;
     tank.length = 0.6;
     tank.height = 0.4;
@@ -66,21 +68,38 @@ namespace
   }
 } // namespace
 
+namespace
+{
+  void expect_thread_independent(const ParticleShifting shifting)
+  {
+    const int  saved     = omp_get_max_threads();
+    const auto reference = run(1, false, shifting);
+    for (const auto &[threads, adaptive] : {std::pair{2, false}, {3, false}, {2, true}})
+      {
+        const auto other = run(threads, adaptive, shifting);
+        EXPECT_EQ(other.time, reference.time) << threads << " threads";
+        ASSERT_EQ(other.state.size(), reference.state.size());
+        std::size_t differing = 0;
+        for (std::size_t k = 0; k < reference.state.size(); ++k)
+          differing += other.state[k] != reference.state[k];
+        EXPECT_EQ(differing, 0u) << threads << " threads";
+        EXPECT_EQ(other.wrench.force, reference.wrench.force) << threads << " threads";
+        EXPECT_EQ(other.wrench.moment, reference.wrench.moment) << threads << " threads";
+      }
+    omp_set_num_threads(saved);
+  }
+} // namespace
+
 TEST(ThreadIndependence, SameResultsOnAnyThreadCount)
 {
-  const int  saved     = omp_get_max_threads();
-  const auto reference = run(1, false);
-  for (const auto &[threads, adaptive] : {std::pair{2, false}, {3, false}, {2, true}})
-    {
-      const auto other = run(threads, adaptive);
-      EXPECT_EQ(other.time, reference.time) << threads << " threads";
-      ASSERT_EQ(other.state.size(), reference.state.size());
-      std::size_t differing = 0;
-      for (std::size_t k = 0; k < reference.state.size(); ++k)
-        differing += other.state[k] != reference.state[k];
-      EXPECT_EQ(differing, 0u) << threads << " threads";
-      EXPECT_EQ(other.wrench.force, reference.wrench.force) << threads << " threads";
-      EXPECT_EQ(other.wrench.moment, reference.wrench.moment) << threads << " threads";
-    }
-  omp_set_num_threads(saved);
+  expect_thread_independent(ParticleShifting::none);
+}
+
+TEST(ThreadIndependence, SameResultsWithParticleShifting)
+{
+  expect_thread_independent(ParticleShifting::fickian);
+  // Shifting is on: the particles end elsewhere than without it.
+  const auto plain = run(1, false), shifted = run(1, false, ParticleShifting::fickian);
+  ASSERT_EQ(plain.state.size(), shifted.state.size());
+  EXPECT_NE(plain.state, shifted.state);
 }

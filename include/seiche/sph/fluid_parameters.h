@@ -19,6 +19,15 @@ namespace seiche::sph
     fourtakas ///< Fourtakas et al. (2019): the hydrostatic density difference removed
   };
 
+  enum class ParticleShifting
+  {
+    none,
+    /// Fickian shifting (Lind et al. 2012, J. Comput. Phys. 231), δr = −A h |v| dt ∇C, in the
+    /// form of Skillen et al. (2013) with the free-surface treatment of DualSPHysics (Mokos et
+    /// al. 2017): none at the surface (∇·r below a threshold), ramped in below it.
+    fickian
+  };
+
   /// Weak compressibility holds while the flow's Mach number max|v|/c0 stays below this: the
   /// density errors go as Ma², 1 % at 0.1 (Monaghan 1994, J. Comput. Phys. 110).
   constexpr double max_mach_number = 0.1;
@@ -42,6 +51,14 @@ namespace seiche::sph
     double           alpha             = 0.01; ///< Monaghan artificial viscosity α
 
     Eigen::Vector3d gravity = Eigen::Vector3d(0., 0., -physical_constants::gravity); ///< world, z up (m/s²)
+
+    /// Particle shifting after each corrector (ParticleShifting); none by default.
+    ParticleShifting particle_shifting = ParticleShifting::none;
+    /// A of the Fickian shifting δr = −A h |v| dt ∇C (DualSPHysics ShiftCoef = −A).
+    double shifting_coefficient = 2.;
+    /// ∇·r below which a particle is at the free surface and is not shifted (DualSPHysics
+    /// ShiftTFS); 0: 1.5 in 2-D, 2.75 in 3-D, the values its documentation recommends.
+    double shifting_surface_threshold = 0.;
 
     /// dt = CFL · min(√(h/|a|max), h/(c_max + h ν_max)) (Monaghan and Kos 1999).
     double cfl = 0.2;
@@ -71,6 +88,12 @@ namespace seiche::sph
     double smoothing_length() const
     {
       return smoothing_length_coefficient * std::sqrt(double(dim)) * particle_spacing;
+    }
+
+    template <int dim>
+    double shifting_threshold() const
+    {
+      return shifting_surface_threshold > 0 ? shifting_surface_threshold : dim == 2 ? 1.5 : 2.75;
     }
 
     void validate() const;

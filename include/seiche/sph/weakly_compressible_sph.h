@@ -183,6 +183,10 @@ namespace seiche::sph
     void pair_loop(const Eigen::Vector3d &tank_acc, bool end_with_barrier);
     template <class Kernel>
     void pair_loop_with(const Kernel &kernel, const Eigen::Vector3d &tank_acc);
+    /// Particle shifting (FluidParameters::particle_shifting): each fluid particle's
+    /// displacement for a step dt into `shift`, from the mirrors, in a region (ends with a
+    /// barrier).
+    void shifting_displacements(double dt);
     /// The wrench of the wall particles of chunk k on each body, about the bodies' origins.
     void wrench_chunk(std::size_t k, const std::vector<RigidBodyState> &states);
     /// The sum of the chunks' wrenches, recorded with weight dt (eq. 15).
@@ -223,6 +227,9 @@ namespace seiche::sph
     // results, in PairReal.
     std::array<std::vector<PairReal>, dim> fpos, fvel, acc;
     std::vector<PairReal> frho, finv_rho, fpress, fsound, ffluid, fmass, drho, visc_rate;
+
+    // Per particle, the shifting displacement of the current step (fluid; with shifting only).
+    std::array<std::vector<double>, dim> shift;
 
     // The sort's targets for m, body_of, wall_slot (pos0, vel0, rho0 for the others).
     std::vector<float>        m0;
