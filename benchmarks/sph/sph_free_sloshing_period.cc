@@ -19,8 +19,9 @@
 // (dx, a0 in m, e.g. 0.01:0.012). Options: --alpha (artificial viscosity, 0.01), --delta
 // (density diffusion δ, 0.1), --diffusion none|molteni|fourtakas (fourtakas), --coefh
 // (smoothing-length coefficient, h = coefh √2 Δx, 1), --shifting none|fickian (none),
-// --shifting-coefficient (A, 2), --cells-per-support 1|2 (1), --cfl (0.2), --c0-factor
-// (c0 = factor √(g d), 10), --series PREFIX (writes PREFIX_dx_a0.csv: time, elevation, momentum).
+// --shifting-coefficient (A, 2), --kernel wendland|cubic (wendland), --cells-per-support 1|2
+// (1), --cfl (0.2), --c0-factor (c0 = factor √(g d), 10), --series PREFIX (writes
+// PREFIX_dx_a0.csv: time, elevation, momentum).
 #include <seiche/base/physical_constants.h>
 #include <seiche/io/csv_writer.h>
 #include <seiche/sph/oscillation_fit.h>
@@ -84,6 +85,10 @@ namespace
                                                      throw std::invalid_argument("--shifting " + v);
         else if (a == "--shifting-coefficient")
           o.prm.shifting_coefficient = std::stod(v);
+        else if (a == "--kernel")
+          o.prm.kernel = v == "wendland" ? KernelType::wendland :
+                         v == "cubic"    ? KernelType::cubic_spline :
+                                           throw std::invalid_argument("--kernel " + v);
         else if (a == "--cells-per-support")
           o.prm.cells_per_support = unsigned(std::stoul(v));
         else if (a == "--cfl")

@@ -57,9 +57,10 @@ namespace seiche::sph
     /// normal equations (a handful of well-separated columns: well conditioned).
     LinearFit solve_linear(const std::vector<double> &t, const std::vector<double> &y,
                            const double omega, const double lambda,
-                           const std::vector<double> &ratios)
+                           const std::vector<double> &ratios, const std::vector<double> &fixed)
     {
-      const std::size_t   columns = 4 + 2 * ratios.size();
+      const std::size_t   columns = 4 + 2 * ratios.size() + 2 * fixed.size();
+      const std::size_t   first_fixed = 2 + 2 * ratios.size();
       std::vector<double> normal(columns * columns, 0.), rhs(columns, 0.), row(columns);
       const auto          fill_row = [&](const std::size_t i) {
         const double envelope = std::exp(-lambda * (t[i] - t.front()));
@@ -69,6 +70,11 @@ namespace seiche::sph
           {
             row[2 + 2 * k] = std::sin(ratios[k] * omega * t[i]);
             row[3 + 2 * k] = std::cos(ratios[k] * omega * t[i]);
+          }
+        for (std::size_t k = 0; k < fixed.size(); ++k)
+          {
+            row[first_fixed + 2 * k]     = std::sin(fixed[k] * t[i]);
+            row[first_fixed + 2 * k + 1] = std::cos(fixed[k] * t[i]);
           }
         row[columns - 2] = 1.;
         row[columns - 1] = t[i] - t.front();
@@ -128,7 +134,8 @@ namespace seiche::sph
                                  const double omega_lo, const double omega_hi,
                                  const OscillationFitOptions &options)
   {
-    const std::size_t n_parameters = 6 + 2 * options.frequency_ratios.size();
+    const std::size_t n_parameters =
+      6 + 2 * options.frequency_ratios.size() + 2 * options.fixed_frequencies.size();
     if (t.size() != y.size() || t.size() < 2 * n_parameters)
       throw std::invalid_argument("fit_oscillation: the record needs as many values as times "
                                   "and at least twice as many as fitted parameters");
@@ -139,12 +146,16 @@ namespace seiche::sph
         return 0.;
       return golden_minimum(
         [&](const double lambda) {
-          return solve_linear(t, y, omega, lambda, options.frequency_ratios).residual2;
+          return solve_linear(t, y, omega, lambda, options.frequency_ratios,
+                              options.fixed_frequencies)
+            .residual2;
         },
         -options.decay_bound, options.decay_bound, 40);
     };
     const auto residual = [&](const double omega) {
-      return solve_linear(t, y, omega, best_lambda(omega), options.frequency_ratios).residual2;
+      return solve_linear(t, y, omega, best_lambda(omega), options.frequency_ratios,
+                          options.fixed_frequencies)
+        .residual2;
     };
     // A scan first: with further modes the residual has several minima over a wide bracket.
     constexpr int scan = 48;
@@ -163,11 +174,16 @@ namespace seiche::sph
     fit.omega      = golden_minimum(residual, lo, hi, 50);
     fit.period     = 2. * pi / fit.omega;
     fit.decay_rate = best_lambda(fit.omega);
-    const LinearFit linear = solve_linear(t, y, fit.omega, fit.decay_rate, options.frequency_ratios);
+    const LinearFit linear = solve_linear(t, y, fit.omega, fit.decay_rate,
+                                          options.frequency_ratios, options.fixed_frequencies);
     fit.amplitude = std::hypot(linear.coefficients[0], linear.coefficients[1]);
     for (std::size_t k = 0; k < options.frequency_ratios.size(); ++k)
       fit.mode_amplitudes.push_back(
         std::hypot(linear.coefficients[2 + 2 * k], linear.coefficients[3 + 2 * k]));
+    const std::size_t first_fixed = 2 + 2 * options.frequency_ratios.size();
+    for (std::size_t k = 0; k < options.fixed_frequencies.size(); ++k)
+      fit.fixed_amplitudes.push_back(std::hypot(linear.coefficients[first_fixed + 2 * k],
+                                                linear.coefficients[first_fixed + 2 * k + 1]));
     fit.rms_residual = std::sqrt(linear.residual2 / double(t.size()));
     return fit;
   }

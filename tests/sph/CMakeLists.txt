@@ -23,3 +23,7 @@ seiche_add_test(NAME sph_thread_count_tuner SOURCES thread_count_tuner_test.cc
   LIBRARIES seiche_sph TIMEOUT 60)
 seiche_add_test(NAME sph_thread_independence SOURCES thread_independence_test.cc
   LIBRARIES seiche_sph TIMEOUT 300)
+seiche_add_test(NAME sph_oscillation_fit SOURCES oscillation_fit_test.cc LIBRARIES seiche_sph
+  TIMEOUT 60)
+seiche_add_test(NAME sph_forced_sway SOURCES forced_sway_test.cc LIBRARIES seiche_sph
+  LABELS validation TIMEOUT 1800)

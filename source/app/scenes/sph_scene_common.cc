@@ -56,6 +56,12 @@ namespace seiche::app::sph_scene
     prm.declare_entry("Artificial viscosity", "0.01", Double(), "Monaghan's alpha.");
     prm.declare_entry("CFL", "0.2", Double(),
                       "dt = CFL * min(sqrt(h/|a|max), h/(c_max + h nu_max)).");
+    prm.declare_entry("Particle shifting", "none", Selection("none|fickian"),
+                      "Fickian particle shifting after each corrector (Lind et al. 2012; "
+                      "dr = -A h |v| dt grad C, none at the free surface as in DualSPHysics) "
+                      "or none.");
+    prm.declare_entry("Shifting coefficient", "2", Double(0, 10),
+                      "A of the Fickian shifting (DualSPHysics ShiftCoef = -A).");
     prm.declare_entry("Cells per support", "1", Integer(1, 2),
                       "Neighbour cells per kernel support 2h: 1 (3^dim block) or 2 (5^dim).");
     prm.declare_entry("Minimum density ratio", "0.7", Double(),
@@ -109,6 +115,10 @@ namespace seiche::app::sph_scene
     p.delta                  = prm.get_double("Delta");
     p.alpha                  = prm.get_double("Artificial viscosity");
     p.cfl                    = prm.get_double("CFL");
+    p.particle_shifting      = prm.get("Particle shifting") == "fickian" ?
+                                 sph::ParticleShifting::fickian :
+                                 sph::ParticleShifting::none;
+    p.shifting_coefficient   = prm.get_double("Shifting coefficient");
     p.cells_per_support      = unsigned(prm.get_integer("Cells per support"));
     p.min_density_ratio      = prm.get_double("Minimum density ratio");
     p.max_density_ratio      = prm.get_double("Maximum density ratio");

@@ -1,0 +1,72 @@
+// Forced sway of the reference tank, 2-D slice, small amplitude away from resonance, against
+// linear potential theory (Faltinsen and Timokha 2009, ch. 5; doc/validation.md §2): the tank
+// sways as x = A sin ω(t − t0) (A = 5 mm, T = 1.5 s against T1 = 1.119 s, C² ramp over one
+// period after 0.5 s at rest, Δx = 8 mm). After the ramp the horizontal fluid force on the
+// tank is the forcing harmonic, of amplitude m A ω² [1 + Σ_{n odd} (m_n/m) ω²/(ω_n² − ω²)],
+// plus the free sloshing the start leaves, at the natural frequencies (mode 1 at ω1, mode 3 at
+// ω3 = 1.83 ω1), weakly damped. A least-squares fit of that form, the free mode's frequency
+// fitted, must give the forcing harmonic within 5 % of theory and the free mode-1 frequency
+// within 1.5 % of ω1 (a free-surface motion of a few millimetres, below Δx: the regime where
+// the free-sloshing period runs short, benchmarks/sph/README.md).
+#include <seiche/base/physical_constants.h>
+#include <seiche/sph/oscillation_fit.h>
+#include <seiche/sph/prescribed_sway.h>
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "sph_references.h"
+#include "tank_setup.h"
+
+using namespace seiche::sph;
+
+TEST(ForcedSway, ForcingHarmonicAndFreeModeAgainstLinearTheory)
+{
+  constexpr double L = 0.874, H = 0.535, d = 0.75 * 0.535, B = 0.07;
+  const double     g = seiche::physical_constants::gravity;
+  const double     A = 0.005, T = 1.5, t0 = 0.5, dx = 0.008;
+  const double     w = 2. * M_PI / T;
+  FluidParameters  prm;
+  prm.particle_spacing = dx;
+  prm.speed_of_sound   = 10. * std::sqrt(g * d);
+  prm.breadth          = B;
+  RectangularTank tank;
+  tank.length = L;
+  tank.height = H;
+  const PrescribedSway sway(A, T, t0, T);
+  auto                 sph = test_support::make_tank_simulation<2>(
+    prm, tank, [&](const Eigen::Vector2d &p) { return p[1] < d; });
+  sph->body(0).set_prescribed_motion([sway](const double time) { return sway.state(time); });
+  sph->initialize(0.);
+
+  const double        t_fit = t0 + T, t_end = t_fit + 4.5, dt = 0.01;
+  std::vector<double> t, fx;
+  sph->advance_to(t_fit);
+  for (int k = 1; t_fit + k * dt <= t_end + 1e-9; ++k)
+    {
+      sph->reset_wrench_average(0);
+      sph->advance_to(t_fit + k * dt);
+      // The eq. 15 average over the interval, at its midpoint, in the motion's phase.
+      t.push_back(t_fit + (k - 0.5) * dt - t0);
+      fx.push_back(sph->averaged_wrench(0).force[0]);
+    }
+  const double w1 = references::sloshing_frequency(1, L, d, g);
+  const double w3 = references::sloshing_frequency(3, L, d, g);
+  OscillationFitOptions options;
+  options.frequency_ratios  = {w3 / w1};
+  options.fixed_frequencies = {w};
+  options.decay             = true;
+  const OscillationFit fit  = fit_oscillation(t, fx, 0.8 * w1, 1.25 * w1, options);
+
+  const double m         = 1000. * L * B * d;
+  const double reference = references::sway_force_bracket(w, L, d, g) * m * A * w * w;
+  std::cout << "forced sway T = " << T << " s: forcing harmonic " << fit.fixed_amplitudes[0]
+            << " N (linear theory " << reference << " N, "
+            << 100. * (fit.fixed_amplitudes[0] / reference - 1.) << " %); free mode 1 "
+            << fit.omega << " rad/s, amplitude " << fit.amplitude << " N (linear " << w1
+            << " rad/s, " << 100. * (fit.omega / w1 - 1.) << " %), damping ratio "
+            << fit.decay_rate / fit.omega << "\n";
+  EXPECT_NEAR(fit.fixed_amplitudes[0], reference, 0.05 * reference);
+  EXPECT_NEAR(fit.omega, w1, 0.015 * w1);
+}
