@@ -14,6 +14,7 @@
 // code's own first mode), and ω1 within 7 % and the forcing harmonic within 12 % of linear
 // theory, bounds set by that known bias; tighten them when the bias is fixed.
 #include <seiche/base/physical_constants.h>
+#include <seiche/sph/linear_sloshing.h>
 #include <seiche/sph/oscillation_fit.h>
 #include <seiche/sph/prescribed_sway.h>
 
@@ -21,7 +22,6 @@
 
 #include <iostream>
 
-#include "sph_references.h"
 #include "tank_setup.h"
 
 using namespace seiche::sph;
@@ -56,8 +56,8 @@ TEST(ForcedSway, ForcingHarmonicAndFreeModeAgainstLinearTheory)
       t.push_back(t_fit + (k - 0.5) * dt - t0);
       fx.push_back(sph->averaged_wrench(0).force[0]);
     }
-  const double w1 = references::sloshing_frequency(1, L, d, g);
-  const double w3 = references::sloshing_frequency(3, L, d, g);
+  const double w1 = linear_sloshing_frequency(1, L, d, g);
+  const double w3 = linear_sloshing_frequency(3, L, d, g);
   OscillationFitOptions options;
   options.frequency_ratios  = {w3 / w1};
   options.fixed_frequencies = {w};
@@ -65,15 +65,20 @@ TEST(ForcedSway, ForcingHarmonicAndFreeModeAgainstLinearTheory)
   const OscillationFit fit  = fit_oscillation(t, fx, 0.8 * w1, 1.25 * w1, options);
 
   const double m         = 1000. * L * B * d;
-  const double reference = references::sway_force_bracket(w, L, d, g) * m * A * w * w;
+  const double bracket   = sway_force_amplification(L, d, w, g);
+  const double reference = bracket * m * A * w * w;
   std::cout << "forced sway T = " << T << " s: forcing harmonic " << fit.fixed_amplitudes[0]
             << " N (linear theory " << reference << " N, "
             << 100. * (fit.fixed_amplitudes[0] / reference - 1.) << " %); free mode 1 "
             << fit.omega << " rad/s, amplitude " << fit.amplitude << " N (linear " << w1
             << " rad/s, " << 100. * (fit.omega / w1 - 1.) << " %), damping ratio "
             << fit.decay_rate / fit.omega << "\n";
+  // The same modal sum with the fitted ω1 in place of the linear one (mode 1's term, sloshing
+  // mass m1/m = 8 tanh(k1 d)/(π² k1 d)).
+  const double k1 = M_PI / L, m1 = 8. * std::tanh(k1 * d) / (M_PI * M_PI * k1 * d);
   const double detuned =
-    references::sway_force_bracket(w, L, d, g, 200, fit.omega) * m * A * w * w;
+    (bracket + m1 * w * w * (1. / (fit.omega * fit.omega - w * w) - 1. / (w1 * w1 - w * w))) * m *
+    A * w * w;
   std::cout << "  modal sum with the fitted first mode: " << detuned << " N ("
             << 100. * (fit.fixed_amplitudes[0] / detuned - 1.) << " %)\n";
   EXPECT_NEAR(fit.fixed_amplitudes[0], detuned, 0.05 * detuned);

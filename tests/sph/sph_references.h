@@ -9,36 +9,6 @@
 
 namespace seiche::sph::references
 {
-  /// Natural angular frequency of sloshing mode n in a rectangular tank of length L and depth
-  /// d, linear theory (doc/validation.md §2): ω_n² = g k_n tanh(k_n d), k_n = nπ/L.
-  inline double sloshing_frequency(const int n, const double L, const double d, const double g)
-  {
-    const double k = n * M_PI / L;
-    return std::sqrt(g * k * std::tanh(k * d));
-  }
-
-  /// Linear potential theory of a rectangular tank swayed as x = A sin ωt, steady state
-  /// (Faltinsen and Timokha 2009, ch. 5; doc/validation.md §2): the horizontal fluid force on
-  /// the tank has the amplitude m A ω² times this bracket,
-  /// 1 + Σ_{n odd} (m_n/m) ω²/(ω_n² − ω²), m_n/m = 8 tanh(k_n d)/((nπ)² k_n d).
-  /// With first_mode_frequency > 0, ω1 is replaced by it (the bracket of a tank whose first
-  /// mode is detuned, e.g. to compare a code's forced response with its own free mode).
-  inline double sway_force_bracket(const double omega, const double L, const double d,
-                                   const double g, const int n_terms = 200,
-                                   const double first_mode_frequency = 0.)
-  {
-    double bracket = 1.;
-    for (int n = 1; n < 2 * n_terms; n += 2)
-      {
-        const double kn = n * M_PI / L;
-        const double wn = n == 1 && first_mode_frequency > 0 ? first_mode_frequency :
-                                                               sloshing_frequency(n, L, d, g);
-        bracket += 8. * std::tanh(kn * d) / (std::pow(n * M_PI, 2) * kn * d) * omega * omega /
-                   (wn * wn - omega * omega);
-      }
-    return bracket;
-  }
-
   /// Period 2π/ω of the least-squares fit a sin ωt + b cos ωt + c + e t to a record (the
   /// linear trend absorbs a slow drift of the mean level), by a golden-section search on ω in
   /// [omega_lo, omega_hi].
