@@ -7,7 +7,7 @@
 //
 // Periods, each from the whole record:
 //  - period_s: the elevation 0.05 m from the +x wall, a least-squares sinusoid plus linear trend
-//    (the measurement of the first tables, tests/sph/sph_references.h);
+//    (the measurement of the first tables);
 //  - period_elevation_modes_s: the same elevation, modes 1 and 3 (ω3/ω1 of linear theory), the
 //    first decaying, plus trend (seiche/sph/oscillation_fit.h);
 //  - period_momentum_s: the fluid's horizontal momentum Σ m v_x, which only the odd modes carry
@@ -29,7 +29,6 @@
 #include <seiche/sph/tank_particles.h>
 #include <seiche/sph/weakly_compressible_sph.h>
 
-#include "sph_references.h"
 
 #include <chrono>
 #include <cmath>
@@ -182,7 +181,7 @@ int main(int argc, char **argv)
       const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const double lo = 0.8 * w1, hi = 1.25 * w1;
-      const double period = references::fitted_period(t, eta, lo, hi);
+      const double period = fit_oscillation(t, eta, lo, hi).period;
       const OscillationFit elevation_fit = fit_oscillation(t, eta, lo, hi, modes);
       const OscillationFit momentum_fit  = fit_oscillation(t, momentum, lo, hi, modes);
       const double         crossings     = zero_crossing_period(t, momentum);

@@ -1,7 +1,7 @@
-// Shared by the forced-sway test and the time-step benchmark: the reference tank's 2-D slice,
-// swayed x = A sin ω(t − t0) after t0 at rest with the C² ramp over one period, and the forcing
-// harmonic of the fluid's horizontal force on the tank after the ramp (two periods) against
-// linear theory (doc/validation.md §2, Faltinsen and Timokha 2009).
+// Shared by the forced-sway tests and the time-step benchmark: the reference tank's 2-D slice,
+// swayed x = A sin ω(t − t0) after t0 at rest with the C² ramp over one period, the fluid's
+// horizontal force on the tank after the ramp, and its forcing harmonic over two periods
+// against linear theory (doc/validation.md §2, Faltinsen and Timokha 2009).
 #pragma once
 
 #include <seiche/sph/linear_sloshing.h>
@@ -12,6 +12,44 @@
 
 namespace seiche::sph::test_support
 {
+  /// The fluid's horizontal force on the swayed tank after the ramp: eq. 15 averages over
+  /// intervals of dt, at the intervals' midpoints s = t − t0 (the motion's phase time).
+  struct ForcedSwayRecord
+  {
+    std::vector<double> s, fx;
+    std::size_t         n_fluid_particles = 0;
+    unsigned long       n_steps           = 0;
+    double              simulated_time    = 0;
+  };
+
+  /// Sways the reference tank's water (fluid `prm`) as x = A sin ω(t − t0) after t0 at rest,
+  /// ramped over one period, and records Fx for `duration` after the ramp.
+  inline ForcedSwayRecord forced_sway_record(const FluidParameters &prm, const double A, const double T,
+                                             const double t0, const double duration,
+                                             const double dt = 0.01)
+  {
+    const PrescribedSway sway(A, T, t0, T);
+    auto sph = make_tank_simulation<2>(prm, reference_tank(), [&](const Eigen::Vector2d &p) {
+      return p[1] < reference_depth;
+    });
+    sph->body(0).set_prescribed_motion([sway](const double time) { return sway.state(time); });
+    sph->initialize(0.);
+    const double     t_fit = t0 + T;
+    ForcedSwayRecord r;
+    sph->advance_to(t_fit);
+    for (int k = 1; t_fit + k * dt <= t_fit + duration + 1e-9; ++k)
+      {
+        sph->reset_wrench_average(0);
+        sph->advance_to(t_fit + k * dt);
+        r.s.push_back(t_fit + (k - 0.5) * dt - t0);
+        r.fx.push_back(sph->averaged_wrench(0).force[0]);
+      }
+    r.n_fluid_particles = sph->n_fluid_particles();
+    r.n_steps           = sph->n_steps();
+    r.simulated_time    = sph->time();
+    return r;
+  }
+
   struct ForcedSwayForce
   {
     double amplitude = 0; ///< fitted forcing harmonic of Fx (N)
@@ -21,34 +59,20 @@ namespace seiche::sph::test_support
     double        simulated_time    = 0;
   };
 
+  /// The forcing harmonic over two periods after the ramp against linear theory.
   inline ForcedSwayForce forced_sway_force(const FluidParameters &prm, const double A, const double T,
                                            const double t0)
   {
     const double L = reference_length, d = reference_depth, w = 2. * M_PI / T;
-    const PrescribedSway sway(A, T, t0, T);
-    auto sph = make_tank_simulation<2>(prm, reference_tank(),
-                                       [&](const Eigen::Vector2d &p) { return p[1] < d; });
-    sph->body(0).set_prescribed_motion([sway](const double time) { return sway.state(time); });
-    sph->initialize(0.);
-    // Eq. 15 averages of Fx over 10 ms intervals, from the end of the ramp on.
-    const double        t_fit = t0 + T, t_end = t0 + 3. * T, dt = 0.01;
-    std::vector<double> t, fx;
-    sph->advance_to(t_fit);
-    for (double time = t_fit + dt; time <= t_end + 1e-9; time += dt)
-      {
-        sph->reset_wrench_average(0);
-        sph->advance_to(time);
-        t.push_back(time - 0.5 * dt);
-        fx.push_back(sph->averaged_wrench(0).force[0]);
-      }
+    const ForcedSwayRecord r = forced_sway_record(prm, A, T, t0, 2. * T);
     ForcedSwayForce f;
     // The free mode-1 oscillation the start leaves is fitted beside the forcing harmonic.
-    f.amplitude = references::forced_harmonic_amplitude(t, fx, t0, w, linear_sloshing_frequency(1, L, d));
+    f.amplitude = references::forced_harmonic_amplitude(r.s, r.fx, 0., w, linear_sloshing_frequency(1, L, d));
     f.linear    = sway_force_amplification(L, d, w) * prm.reference_density * L * reference_breadth *
                d * A * w * w;
-    f.n_fluid_particles = sph->n_fluid_particles();
-    f.n_steps           = sph->n_steps();
-    f.simulated_time    = sph->time();
+    f.n_fluid_particles = r.n_fluid_particles;
+    f.n_steps           = r.n_steps;
+    f.simulated_time    = r.simulated_time;
     return f;
   }
 } // namespace seiche::sph::test_support

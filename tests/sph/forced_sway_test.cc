@@ -16,46 +16,25 @@
 #include <seiche/base/physical_constants.h>
 #include <seiche/sph/linear_sloshing.h>
 #include <seiche/sph/oscillation_fit.h>
-#include <seiche/sph/prescribed_sway.h>
 
 #include <gtest/gtest.h>
 
 #include <iostream>
 
-#include "tank_setup.h"
+#include "forced_sway_setup.h"
 
 using namespace seiche::sph;
 
 TEST(ForcedSway, ForcingHarmonicAndFreeModeAgainstLinearTheory)
 {
-  constexpr double L = 0.874, H = 0.535, d = 0.75 * 0.535, B = 0.07;
+  constexpr double L = test_support::reference_length, d = test_support::reference_depth,
+                   B = test_support::reference_breadth;
   const double     g = seiche::physical_constants::gravity;
   const double     A = 0.005, T = 1.5, t0 = 0.5, dx = 0.008;
   const double     w = 2. * M_PI / T;
-  FluidParameters  prm;
-  prm.particle_spacing = dx;
-  prm.speed_of_sound   = 10. * std::sqrt(g * d);
-  prm.breadth          = B;
-  RectangularTank tank;
-  tank.length = L;
-  tank.height = H;
-  const PrescribedSway sway(A, T, t0, T);
-  auto                 sph = test_support::make_tank_simulation<2>(
-    prm, tank, [&](const Eigen::Vector2d &p) { return p[1] < d; });
-  sph->body(0).set_prescribed_motion([sway](const double time) { return sway.state(time); });
-  sph->initialize(0.);
-
-  const double        t_fit = t0 + T, t_end = t_fit + 4.5, dt = 0.01;
-  std::vector<double> t, fx;
-  sph->advance_to(t_fit);
-  for (int k = 1; t_fit + k * dt <= t_end + 1e-9; ++k)
-    {
-      sph->reset_wrench_average(0);
-      sph->advance_to(t_fit + k * dt);
-      // The eq. 15 average over the interval, at its midpoint, in the motion's phase.
-      t.push_back(t_fit + (k - 0.5) * dt - t0);
-      fx.push_back(sph->averaged_wrench(0).force[0]);
-    }
+  const auto record =
+    test_support::forced_sway_record(test_support::reference_tank_fluid(dx), A, T, t0, 4.5);
+  const std::vector<double> &t = record.s, &fx = record.fx;
   const double w1 = linear_sloshing_frequency(1, L, d, g);
   const double w3 = linear_sloshing_frequency(3, L, d, g);
   OscillationFitOptions options;

@@ -13,13 +13,13 @@
 #include <seiche/base/physical_constants.h>
 #include <seiche/sph/kernels.h>
 #include <seiche/sph/linear_sloshing.h>
+#include <seiche/sph/oscillation_fit.h>
 #include <seiche/sph/probes.h>
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
-#include "sph_references.h"
 #include "forced_sway_setup.h"
 #include "tank_setup.h"
 
@@ -54,7 +54,7 @@ TEST(Sloshing, FreePeriodOfModeOne)
   // Period of the best-fitting sinusoid with a linear trend (the surface still settles into
   // the DBC gap at first).
   const double period =
-    references::fitted_period(t, eta, 0.8 * 2. * pi / 1.119, 1.25 * 2. * pi / 1.119);
+    fit_oscillation(t, eta, 0.8 * 2. * pi / 1.119, 1.25 * 2. * pi / 1.119).period;
   {
     std::ofstream series("sloshing_free_elevation.csv");
     series << "time_s,eta_m\n";
