@@ -10,6 +10,7 @@
 //   sph_throughput [output.csv] [steps] [max threads] [all|dambreak|tank|scaling]
 //                  [cells per support: 1 (3^dim blocks of 2h cells, default) or 2 (5^dim of h)]
 //                  [adaptive (the solver picks 1 … threads per step, the default) | fixed]
+//                  [smoothing length coefficient of the 3-D tank: h = coefh √3 Δx, default 1]
 #include <seiche/base/physical_constants.h>
 #include <seiche/sph/openmp_environment.h>
 #include <seiche/sph/tank_particles.h>
@@ -46,6 +47,7 @@ namespace
   /// The dam break of the benchmark with a/Δx particles across the column.
   unsigned int cells_per_support = 1;
   bool         adaptive_threads  = true;
+  double       tank_coefh        = 1.;
 
   std::unique_ptr<WeaklyCompressibleSPH<2>> make_dam_break(const double per_side)
   {
@@ -66,6 +68,7 @@ namespace
   {
     FluidParameters prm;
     prm.cells_per_support = cells_per_support;
+    prm.smoothing_length_coefficient = tank_coefh;
     prm.particle_spacing = dx;
     prm.speed_of_sound   = 10. * std::sqrt(seiche::physical_constants::gravity * 0.40125);
     RectangularTank tank;
@@ -102,7 +105,7 @@ namespace
         << sph.n_fluid_particles() << ',' << threads << ',' << steps << ',' << seconds << ','
         << cpu_seconds << ',' << particle_steps / seconds << ',' << interactions / seconds << ','
         << particle_steps / cpu_seconds << ',' << load[0] << ',' << adaptive_threads << ','
-        << team_sum / steps << std::endl;
+        << team_sum / steps << ',' << sph.smoothing_length() / sph.parameters().particle_spacing << std::endl;
     std::cout << scene << " " << resolution << ": " << sph.n_particles() << " particles ("
               << sph.n_fluid_particles() << " fluid), " << threads
               << " thread(s): " << particle_steps / seconds / 1e6 << " M particle-steps/s, "
@@ -110,7 +113,8 @@ namespace
               << particle_steps / cpu_seconds / 1e6 << " M per CPU second (CPU " << cpu_seconds
               << " s of " << seconds << " s wall, load " << load[0] << "; "
               << (adaptive_threads ? "adaptive" : "fixed") << ", mean thread count "
-              << team_sum / steps << ")" << std::endl;
+              << team_sum / steps << ", h/dx " << sph.smoothing_length() / sph.parameters().particle_spacing
+              << ")" << std::endl;
   }
 } // namespace
 
@@ -125,12 +129,14 @@ int main(int argc, char **argv)
   cells_per_support             = argc > 5 ? unsigned(std::stoi(argv[5])) : 1u;
   const std::string threading   = argc > 6 ? argv[6] : "adaptive";
   adaptive_threads              = threading == "adaptive";
+  tank_coefh                    = argc > 7 ? std::stod(argv[7]) : 1.;
   if (steps < 1 || max_threads < 1 || (cells_per_support != 1 && cells_per_support != 2) ||
       (which != "all" && which != "dambreak" && which != "tank" && which != "scaling") ||
-      (threading != "adaptive" && threading != "fixed"))
+      (threading != "adaptive" && threading != "fixed") || !(tank_coefh > 0.))
     {
       std::cerr << "usage: sph_throughput [output.csv] [steps >= 1] [max threads >= 1] "
-                   "[all|dambreak|tank|scaling] [cells per support 1|2] [adaptive|fixed]\n";
+                   "[all|dambreak|tank|scaling] [cells per support 1|2] [adaptive|fixed] "
+                   "[3-D smoothing length coefficient > 0]\n";
       return 1;
     }
   // resolution: a/Δx for the dam break, Δx (m) for the tank.
@@ -142,7 +148,7 @@ int main(int argc, char **argv)
     }
   csv << "scene,resolution,dim,n_particles,n_fluid_particles,threads,steps,seconds,cpu_seconds,"
          "particle_steps_per_s,interactions_per_s,particle_steps_per_cpu_s,load_average,"
-         "adaptive_threads,mean_thread_count\n";
+         "adaptive_threads,mean_thread_count,smoothing_length_over_spacing\n";
   if (which == "all" || which == "dambreak")
     for (const double per_side : {100., 141.})
       for (int threads = 1; threads <= max_threads; ++threads)
