@@ -11,6 +11,9 @@
 //                  [cells per support: 1 (3^dim blocks of 2h cells, default) or 2 (5^dim of h)]
 //                  [adaptive (the solver picks 1 … threads per step, the default) | fixed]
 //                  [smoothing length coefficient of the 3-D tank: h = coefh √3 Δx, default 1]
+//                  [CFL, default 0.2]
+// The rate normalised by the acoustic time (fluid particles × simulated time × c0/Δx per
+// wall-clock second) compares schemes with different time steps and sound speeds.
 #include <seiche/base/physical_constants.h>
 #include <seiche/sph/openmp_environment.h>
 #include <seiche/sph/tank_particles.h>
@@ -48,6 +51,7 @@ namespace
   unsigned int cells_per_support = 1;
   bool         adaptive_threads  = true;
   double       tank_coefh        = 1.;
+  double       cfl               = 0.2;
 
   std::unique_ptr<WeaklyCompressibleSPH<2>> make_dam_break(const double per_side)
   {
@@ -56,6 +60,7 @@ namespace
     prm.cells_per_support = cells_per_support;
     prm.particle_spacing = a / per_side;
     prm.speed_of_sound   = 10. * std::sqrt(seiche::physical_constants::gravity * a);
+    prm.cfl              = cfl;
     RectangularTank tank;
     tank.length = 6. * a;
     tank.height = 2. * a;
@@ -71,6 +76,7 @@ namespace
     prm.smoothing_length_coefficient = tank_coefh;
     prm.particle_spacing = dx;
     prm.speed_of_sound   = 10. * std::sqrt(seiche::physical_constants::gravity * 0.40125);
+    prm.cfl              = cfl;
     RectangularTank tank;
     return make<3>(prm, tank, [](const Eigen::Vector3d &p) { return p[2] < 0.40125; });
   }
@@ -89,6 +95,7 @@ namespace
       load[0] = -1.;
     std::uint64_t      interactions = 0;
     double             team_sum     = 0;
+    const double       t_start      = sph.time();
     const auto         start        = std::chrono::steady_clock::now();
     const std::clock_t cpu_start    = std::clock();
     for (int k = 0; k < steps; ++k)
@@ -101,11 +108,15 @@ namespace
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     const double particle_steps = double(sph.n_particles()) * steps;
+    const double acoustic_units = double(sph.n_fluid_particles()) * (sph.time() - t_start) *
+                                  sph.parameters().speed_of_sound /
+                                  sph.parameters().particle_spacing;
     csv << scene << ',' << resolution << ',' << dim << ',' << sph.n_particles() << ','
         << sph.n_fluid_particles() << ',' << threads << ',' << steps << ',' << seconds << ','
         << cpu_seconds << ',' << particle_steps / seconds << ',' << interactions / seconds << ','
         << particle_steps / cpu_seconds << ',' << load[0] << ',' << adaptive_threads << ','
-        << team_sum / steps << ',' << sph.smoothing_length() / sph.parameters().particle_spacing << std::endl;
+        << team_sum / steps << ',' << sph.smoothing_length() / sph.parameters().particle_spacing
+        << ',' << sph.parameters().cfl << ',' << acoustic_units / seconds << std::endl;
     std::cout << scene << " " << resolution << ": " << sph.n_particles() << " particles ("
               << sph.n_fluid_particles() << " fluid), " << threads
               << " thread(s): " << particle_steps / seconds / 1e6 << " M particle-steps/s, "
@@ -114,7 +125,8 @@ namespace
               << " s of " << seconds << " s wall, load " << load[0] << "; "
               << (adaptive_threads ? "adaptive" : "fixed") << ", mean thread count "
               << team_sum / steps << ", h/dx " << sph.smoothing_length() / sph.parameters().particle_spacing
-              << ")" << std::endl;
+              << ", CFL " << sph.parameters().cfl << ", " << acoustic_units / seconds / 1e6
+              << " M fluid particle acoustic units/s)" << std::endl;
   }
 } // namespace
 
@@ -130,13 +142,15 @@ int main(int argc, char **argv)
   const std::string threading   = argc > 6 ? argv[6] : "adaptive";
   adaptive_threads              = threading == "adaptive";
   tank_coefh                    = argc > 7 ? std::stod(argv[7]) : 1.;
+  cfl                           = argc > 8 ? std::stod(argv[8]) : 0.2;
   if (steps < 1 || max_threads < 1 || (cells_per_support != 1 && cells_per_support != 2) ||
       (which != "all" && which != "dambreak" && which != "tank" && which != "scaling") ||
-      (threading != "adaptive" && threading != "fixed") || !(tank_coefh > 0.))
+      (threading != "adaptive" && threading != "fixed") || !(tank_coefh > 0.) ||
+      !(cfl > 0.))
     {
       std::cerr << "usage: sph_throughput [output.csv] [steps >= 1] [max threads >= 1] "
                    "[all|dambreak|tank|scaling] [cells per support 1|2] [adaptive|fixed] "
-                   "[3-D smoothing length coefficient > 0]\n";
+                   "[3-D smoothing length coefficient > 0] [CFL > 0]\n";
       return 1;
     }
   // resolution: a/Δx for the dam break, Δx (m) for the tank.
@@ -148,7 +162,8 @@ int main(int argc, char **argv)
     }
   csv << "scene,resolution,dim,n_particles,n_fluid_particles,threads,steps,seconds,cpu_seconds,"
          "particle_steps_per_s,interactions_per_s,particle_steps_per_cpu_s,load_average,"
-         "adaptive_threads,mean_thread_count,smoothing_length_over_spacing\n";
+         "adaptive_threads,mean_thread_count,smoothing_length_over_spacing,cfl,"
+         "fluid_acoustic_units_per_s\n";
   if (which == "all" || which == "dambreak")
     for (const double per_side : {100., 141.})
       for (int threads = 1; threads <= max_threads; ++threads)
