@@ -1,6 +1,6 @@
-// Shared by the forced-sway tests and the time-step benchmark: the reference tank's 2-D slice,
-// swayed x = A sin ω(t − t0) after t0 at rest with the C² ramp over one period, the fluid's
-// horizontal force on the tank after the ramp, and its forcing harmonic over two periods
+// Shared by the forced-sway tests and the SPH benchmarks: the reference tank (its 2-D slice, or
+// in 3-D the whole tank, reference_breadth broad), swayed x = A sin ω(t − t0) after t0 at rest
+// with the C² ramp over one period, the fluid's horizontal force on the tank after the ramp, and its forcing harmonic over two periods
 // against linear theory (doc/validation.md §2, Faltinsen and Timokha 2009).
 #pragma once
 
@@ -23,15 +23,18 @@ namespace seiche::sph::test_support
   };
 
   /// Sways the reference tank's water (fluid `prm`) as x = A sin ω(t − t0) after t0 at rest,
-  /// ramped over one period, and records Fx for `duration` after the ramp.
-  inline ForcedSwayRecord forced_sway_record(const FluidParameters &prm, const double A, const double T,
-                                             const double t0, const double duration,
-                                             const double dt = 0.01)
+  /// ramped over one period, and records Fx for `duration` after the ramp. In 2-D the slice's
+  /// force is per prm.breadth; in 3-D it is the whole tank's.
+  template <int dim = 2>
+  ForcedSwayRecord forced_sway_record(const FluidParameters &prm, const double A, const double T,
+                                      const double t0, const double duration,
+                                      const double dt = 0.01)
   {
     const PrescribedSway sway(A, T, t0, T);
-    auto sph = make_tank_simulation<2>(prm, reference_tank(), [&](const Eigen::Vector2d &p) {
-      return p[1] < reference_depth;
-    });
+    auto sph = make_tank_simulation<dim>(prm, reference_tank(),
+                                         [&](const Eigen::Matrix<double, dim, 1> &p) {
+                                           return p[dim - 1] < reference_depth;
+                                         });
     sph->body(0).set_prescribed_motion([sway](const double time) { return sway.state(time); });
     sph->initialize(0.);
     const double     t_fit = t0 + T;
@@ -60,11 +63,12 @@ namespace seiche::sph::test_support
   };
 
   /// The forcing harmonic over two periods after the ramp against linear theory.
-  inline ForcedSwayForce forced_sway_force(const FluidParameters &prm, const double A, const double T,
-                                           const double t0)
+  template <int dim = 2>
+  ForcedSwayForce forced_sway_force(const FluidParameters &prm, const double A, const double T,
+                                    const double t0)
   {
     const double L = reference_length, d = reference_depth, w = 2. * M_PI / T;
-    const ForcedSwayRecord r = forced_sway_record(prm, A, T, t0, 2. * T);
+    const ForcedSwayRecord r = forced_sway_record<dim>(prm, A, T, t0, 2. * T);
     ForcedSwayForce f;
     // The free mode-1 oscillation the start leaves is fitted beside the forcing harmonic.
     f.amplitude = references::forced_harmonic_amplitude(r.s, r.fx, 0., w, linear_sloshing_frequency(1, L, d));

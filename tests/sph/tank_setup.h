@@ -19,8 +19,9 @@ namespace seiche::sph::test_support
   inline RectangularTank reference_tank()
   {
     RectangularTank tank;
-    tank.length = reference_length;
-    tank.height = reference_height;
+    tank.length  = reference_length;
+    tank.breadth = reference_breadth; // 3-D only
+    tank.height  = reference_height;
     return tank;
   }
 
