@@ -5,9 +5,11 @@
 #   ./sph_pair_precision [csv], ./sph_pair_precision_double [csv]   float against double pairs
 #   ./sph_free_sloshing_period [csv] [t] [dx:a0[:DBC|mDBC]]  free mode-1 period against dx, amplitude, walls
 #   ./sph_time_step_accuracy [csv] [cfl ...]      accuracy and time to solution against CFL
+#   ./sph_smoothing_length_3d [csv] [still_water|forced_sway] [dx] [settle] [coefh ...]
+#                                                 3-D accuracy and cost against h/dx
 #   ./sloshing_convergence.py seiche out dx...    resonant sway P1 / force against dx, run time
 foreach(program sph_throughput sph_dam_break_convergence sph_stability_sweep sph_pair_precision
-    sph_free_sloshing_period sph_time_step_accuracy)
+    sph_free_sloshing_period sph_time_step_accuracy sph_smoothing_length_3d)
   add_executable(${program} ${program}.cc)
   target_link_libraries(${program} PRIVATE seiche_sph seiche_io)
   # The published references the tests use (tests/sph/sph_references.h).
