@@ -1,7 +1,8 @@
 // Shared by the forced-sway tests and the SPH benchmarks: the reference tank (its 2-D slice, or
 // in 3-D the whole tank, reference_breadth broad), swayed x = A sin ω(t − t0) after t0 at rest
-// with the C² ramp over one period, the fluid's horizontal force on the tank after the ramp, and its forcing harmonic over two periods
-// against linear theory (doc/validation.md §2, Faltinsen and Timokha 2009).
+// with the C² ramp over one period, the fluid's horizontal force on the tank after the ramp,
+// and its forcing harmonic over two periods against linear theory (doc/validation.md §2,
+// Faltinsen and Timokha 2009).
 #pragma once
 
 #include <seiche/sph/linear_sloshing.h>
