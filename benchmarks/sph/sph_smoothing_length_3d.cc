@@ -22,16 +22,18 @@
 #include <seiche/sph/openmp_environment.h>
 #include <seiche/sph/probes.h>
 
+#include "benchmark_clock.h"
 #include "forced_sway_setup.h"
 #include "tank_setup.h"
 
 #include <chrono>
 #include <exception>
-#include <fstream>
 #include <iostream>
 #include <string>
 
 using namespace seiche::sph;
+using benchmark_support::load_average;
+using benchmark_support::seconds_since;
 
 namespace
 {
@@ -49,11 +51,6 @@ namespace
     double        h_over_dx = 0;
     unsigned int  wall_layers = 0;
   };
-
-  double seconds_since(const std::chrono::steady_clock::time_point &start)
-  {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
 
   FluidParameters fluid(const double dx, const double coefh)
   {
@@ -124,13 +121,6 @@ namespace
     return m;
   }
 
-  double load_average()
-  {
-    std::ifstream in("/proc/loadavg");
-    double        load = -1;
-    in >> load;
-    return load;
-  }
 } // namespace
 
 int main(int argc, char **argv)

@@ -17,16 +17,18 @@
 #include <seiche/io/csv_writer.h>
 #include <seiche/sph/probes.h>
 
+#include "benchmark_clock.h"
 #include "dam_break_setup.h"
 #include "forced_sway_setup.h"
 #include "tank_setup.h"
 
 #include <chrono>
-#include <fstream>
 #include <iostream>
 #include <string>
 
 using namespace seiche::sph;
+using benchmark_support::load_average;
+using benchmark_support::seconds_since;
 
 namespace
 {
@@ -40,11 +42,6 @@ namespace
     unsigned long n_steps = 0;
     double        simulated = 0, wall = 0, c0 = 0, dx = 0;
   };
-
-  double seconds_since(const std::chrono::steady_clock::time_point &start)
-  {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
 
   using test_support::reference_tank;
 
@@ -96,13 +93,6 @@ namespace
             seconds_since(start), prm.speed_of_sound, prm.particle_spacing};
   }
 
-  double load_average()
-  {
-    std::ifstream in("/proc/loadavg");
-    double        load = -1;
-    in >> load;
-    return load;
-  }
 } // namespace
 
 int main(int argc, char **argv)

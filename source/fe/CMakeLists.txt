@@ -11,6 +11,6 @@ seiche_add_module(fe
     mesh_size_field.cc
     sparse_cholesky.cc
     stress_error_indicator.cc
-  DEPENDS seiche_io Eigen3::Eigen ${GMSH_LIBRARY} ${CHOLMOD_LIBRARY}
+  DEPENDS seiche_io Eigen3::Eigen OpenMP::OpenMP_CXX ${GMSH_LIBRARY} ${CHOLMOD_LIBRARY}
   DEAL_II PUBLIC)
 target_include_directories(seiche_fe PUBLIC ${GMSH_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})

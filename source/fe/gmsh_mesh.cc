@@ -5,6 +5,7 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include <gmsh.h>
+#include <omp.h>
 
 #include <fstream>
 #include <sstream>
@@ -27,11 +28,16 @@ namespace seiche::fe
 
   namespace
   {
-    /// The gmsh API keeps global state: one session per call, always finalised.
+    /// The gmsh API keeps global state: one session per call, always finalised. gmsh also
+    /// sets OpenMP's thread count to its option General.NumThreads (1 by default) when it
+    /// starts and when it meshes; the session gives the program its count back, or every SPH
+    /// run after a mesh (a scene that checks its superelement's inputs) would run on one
+    /// thread.
     class GmshSession
     {
     public:
       explicit GmshSession(const std::vector<std::string> &arguments)
+        : openmp_threads(omp_get_max_threads())
       {
         std::vector<char *> argv;
         for (const auto &a : arguments)
@@ -44,6 +50,7 @@ namespace seiche::fe
       {
         gmsh::logger::stop();
         gmsh::finalize();
+        omp_set_num_threads(openmp_threads);
       }
       std::string errors() const
       {
@@ -55,6 +62,9 @@ namespace seiche::fe
             out += "\n  " + line;
         return out;
       }
+
+    private:
+      int openmp_threads;
     };
 
     PhysicalGroups collect_groups(int dim)

@@ -26,6 +26,9 @@ seiche_fe_fine_test(fe_cantilever_timoshenko 900)
 seiche_fe_fine_test(fe_kirsch_plate 300)
 seiche_fe_fine_test(fe_nafems_le1 300)
 
+seiche_add_test(NAME fe_gmsh_mesh SOURCES gmsh_mesh_test.cc
+  LIBRARIES seiche_fe MAIN seiche_test_main_mpi DEAL_II TIMEOUT 60)
+
 seiche_add_test(NAME fe_rigid_coupling SOURCES rigid_coupling_test.cc
   LIBRARIES seiche_fe MAIN seiche_test_main_mpi DEAL_II TIMEOUT 300)
 
