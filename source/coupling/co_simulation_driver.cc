@@ -32,7 +32,7 @@ namespace seiche::coupling
   }
 
   template <int dim>
-  sph::Wrench CoSimulationDriver<dim>::start()
+  sph::Wrench CoSimulationDriver<dim>::start(const std::function<void()> &after_step)
   {
     sph::RigidBodyState rest = body.state();
     rest.velocity.setZero();
@@ -40,9 +40,9 @@ namespace seiche::coupling
     fluid.set_body_state(wall, rest);
     fluid.initialize(-config.settling_time);
     fluid.set_body_state(wall, rest);
-    fluid.advance_to(-config.settling_average);
+    fluid.advance_to(-config.settling_average, after_step);
     fluid.reset_wrench_average(wall);
-    fluid.advance_to(0.);
+    fluid.advance_to(0., after_step);
     hydrostatic = fluid.averaged_wrench(wall);
     fluid.reset_wrench_average(wall);
 

@@ -167,7 +167,12 @@ namespace seiche::rig
         observer->sample(s);
     };
 
-    const sph::Wrench hydrostatic = driver.start();
+    // The settling of a fine 3-D tank takes minutes: it gets its own progress line.
+    io::ProgressDisplay settling(c.rig.label + ", settling", -c.coupling.settling_time, 0.);
+    const sph::Wrench   hydrostatic = driver.start(
+      [&]() { settling.update(fluid.time(), fluid.n_steps(), fluid.last_time_step()); });
+    settling.finish(fluid.time(), fluid.n_steps());
+    const unsigned long settling_steps = fluid.n_steps();
     if (observer)
       observer->settled(hydrostatic);
     commit(take_sample(0.));
@@ -201,13 +206,13 @@ namespace seiche::rig
       }
     catch (const sph::SimulationStopped &stop)
       {
-        progress.finish(driver.time(), fluid.n_steps());
+        progress.finish(driver.time(), fluid.n_steps() - settling_steps);
         if (observer)
           observer->finish();
         throw std::runtime_error("coupled run stopped at t = " + std::to_string(stop.time) +
                                  " s: " + stop.reason + " (outputs up to then are valid)");
       }
-    progress.finish(driver.time(), fluid.n_steps());
+    progress.finish(driver.time(), fluid.n_steps() - settling_steps);
     if (observer)
       observer->finish();
 

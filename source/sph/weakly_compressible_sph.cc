@@ -1036,7 +1036,8 @@ namespace seiche::sph
   }
 
   template <int dim>
-  void WeaklyCompressibleSPH<dim>::advance_to(const double t_end)
+  void WeaklyCompressibleSPH<dim>::advance_to(const double t_end,
+                                              const std::function<void()> &after_step)
   {
     // Steps shorter than this are merged into the previous one rather than taken alone.
     const double tiny = 1e-9 * std::max(1., std::abs(t_end));
@@ -1047,6 +1048,8 @@ namespace seiche::sph
         // Avoid a sliver of a step at the end: split the last two evenly.
         const double limit = remaining <= dt ? remaining : (remaining < 2. * dt ? 0.5 * remaining : dt);
         step(limit);
+        if (after_step)
+          after_step();
       }
   }
 

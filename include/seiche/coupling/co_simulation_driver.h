@@ -60,8 +60,9 @@ namespace seiche::coupling
 
     /// Settle the fluid from −settling_time to 0 with the tank held at its current pose, put
     /// the multibody system in static equilibrium under the settled wrench and initialise the
-    /// integrator at t = 0. Returns that hydrostatic wrench.
-    sph::Wrench start();
+    /// integrator at t = 0. Returns that hydrostatic wrench. after_step (if set) is called
+    /// after each SPH step of the settling, e.g. for a progress display.
+    sph::Wrench start(const std::function<void()> &after_step = {});
 
     /// One exchange window.
     const WindowReport &advance_window(const CouplingObserver &observer = {});

@@ -17,6 +17,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -85,8 +86,9 @@ namespace seiche::sph
     /// One symplectic step of at most max_dt; returns the step taken.
     double step(double max_dt = 1e30);
 
-    /// Step until time t exactly (the last step shortened).
-    void advance_to(double t);
+    /// Step until time t exactly (the last step shortened), calling after_step (if set) after
+    /// each step, e.g. for a progress display.
+    void advance_to(double t, const std::function<void()> &after_step = {});
 
     /// Whether each step chooses its thread count (up to OpenMP's, omp_get_max_threads) by
     /// measuring (ThreadCountTuner; the default), or runs on OpenMP's count. The results are
