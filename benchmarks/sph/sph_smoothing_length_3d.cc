@@ -29,6 +29,7 @@
 #include <chrono>
 #include <exception>
 #include <iostream>
+#include <memory>
 #include <string>
 
 using namespace seiche::sph;
@@ -59,6 +60,13 @@ namespace
     return prm;
   }
 
+  /// The reference tank filled to d, at rest.
+  std::unique_ptr<WeaklyCompressibleSPH<3>> still_tank(const FluidParameters &prm)
+  {
+    return test_support::make_tank_simulation<3>(prm, test_support::reference_tank(),
+                                                 [](const Eigen::Vector3d &p) { return p[2] < d; });
+  }
+
   template <typename Simulation>
   void record_cost(Measured &m, const Simulation &sph, const FluidParameters &prm)
   {
@@ -76,8 +84,7 @@ namespace
   {
     const FluidParameters prm = fluid(dx, coefh);
     const auto start = std::chrono::steady_clock::now();
-    auto sph = test_support::make_tank_simulation<3>(prm, test_support::reference_tank(),
-                                                     [](const Eigen::Vector3d &p) { return p[2] < d; });
+    auto sph = still_tank(prm);
     sph->initialize(0.);
     const double                  z = 0.05;
     std::vector<PressureProbe<3>> probes;
@@ -111,8 +118,7 @@ namespace
     m.error = f.amplitude / f.linear - 1.;
     m.wall  = seconds_since(start);
     // The neighbour count of the swayed tank at rest: one step of the same set-up.
-    auto sph = test_support::make_tank_simulation<3>(prm, test_support::reference_tank(),
-                                                     [](const Eigen::Vector3d &p) { return p[2] < d; });
+    auto sph = still_tank(prm);
     sph->initialize(0.);
     sph->step();
     record_cost(m, *sph, prm);
