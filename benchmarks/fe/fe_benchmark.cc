@@ -12,9 +12,9 @@
 // unit-motions` selects the former superposition of unit rigid motions (one CG solve per rigid
 // mode, 6, and one for the load case). `--solver cholesky` factorises the condensed system
 // with CHOLMOD instead of AMG-CG; "factorisation" is then its time and "solve" the
-// back-substitution. `--threshold`, `--smoother`, `--sweeps`, `--higher-order` set ML's
-// aggregation threshold, smoother type and sweeps, and whether it gets its higher-order-
-// elements setting. The peak resident memory of the process so far (getrusage) is printed
+// back-substitution. `--threshold`, `--aggregation`, `--smoother`, `--sweeps`, `--higher-order`
+// set ML's aggregation threshold, smoothed or plain aggregation, smoother type and sweeps, and
+// whether it gets its higher-order-elements setting. The peak resident memory of the process so far (getrusage) is printed
 // per run.
 //
 //   seiche_fe_benchmark [--geo FILE] [--geometry NAME=VALUE,...] [--size-parameter NAME]
@@ -24,7 +24,7 @@
 //                       [--zone DISTANCE] [--csv FILE]
 //                       [--solver cg|cholesky] [--coupling master-slave|unit-motions]
 //                       [--threshold T] [--smoother NAME] [--sweeps N]
-//                       [--higher-order true|false]
+//                       [--aggregation smoothed|plain] [--higher-order true|false]
 #include <seiche/fe/elasticity_problem.h>
 
 #include <deal.II/base/mpi.h>
@@ -152,6 +152,12 @@ namespace
           o.solver.smoother_sweeps = std::stoi(value);
         else if (arg == "--higher-order")
           o.solver.higher_order_elements = value == "true";
+        else if (arg == "--aggregation")
+          {
+            if (value != "smoothed" && value != "plain")
+              throw std::invalid_argument("--aggregation takes smoothed or plain");
+            o.solver.smoothed_aggregation = value == "smoothed";
+          }
         else
           throw std::invalid_argument("unknown option '" + arg + "'");
       }

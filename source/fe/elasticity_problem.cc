@@ -15,12 +15,12 @@
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
 #include <Teuchos_ParameterList.hpp>
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -86,6 +86,56 @@ namespace seiche::fe
     TrilinosVector make_vector(const types::global_dof_index n)
     {
       return TrilinosVector(complete_index_set(n), MPI_COMM_SELF);
+    }
+
+    /// Per-thread scratch of the cell stiffness: values, symmetric gradients and divergences.
+    template <int dim>
+    struct StiffnessScratch
+    {
+      StiffnessScratch(const Mapping<dim> &m, const FiniteElement<dim> &f, const Quadrature<dim> &q)
+        : fe_values(m, f, q, update_gradients | update_JxW_values)
+        , sym_grad(f.n_dofs_per_cell())
+        , div(f.n_dofs_per_cell())
+      {}
+      StiffnessScratch(const StiffnessScratch &s)
+        : fe_values(s.fe_values.get_mapping(), s.fe_values.get_fe(), s.fe_values.get_quadrature(),
+                    s.fe_values.get_update_flags())
+        , sym_grad(s.sym_grad.size())
+        , div(s.div.size())
+      {}
+      FEValues<dim>                        fe_values;
+      std::vector<SymmetricTensor<2, dim>> sym_grad;
+      std::vector<double>                  div;
+    };
+
+    /// K_e = Σ_q (λ div φ_i div φ_j + 2 μ ε(φ_i) : ε(φ_j)) JxW on the cell `scratch` was
+    /// reinitialised on; the lower triangle is computed and mirrored.
+    template <int dim>
+    void cell_stiffness(StiffnessScratch<dim> &scratch, const double lambda, const double mu,
+                        FullMatrix<double> &K_e)
+    {
+      const FEValuesExtractors::Vector displacement(0);
+      const unsigned                   n = scratch.fe_values.dofs_per_cell;
+      K_e.reinit(n, n);
+      for (const unsigned q : scratch.fe_values.quadrature_point_indices())
+        {
+          const double JxW = scratch.fe_values.JxW(q);
+          for (unsigned i = 0; i < n; ++i)
+            {
+              scratch.sym_grad[i] = scratch.fe_values[displacement].symmetric_gradient(i, q);
+              scratch.div[i]      = trace(scratch.sym_grad[i]);
+            }
+          for (unsigned i = 0; i < n; ++i)
+            {
+              const double                   ldiv = lambda * scratch.div[i] * JxW;
+              const SymmetricTensor<2, dim> &ei   = scratch.sym_grad[i];
+              for (unsigned j = 0; j <= i; ++j)
+                K_e(i, j) += ldiv * scratch.div[j] + 2 * mu * JxW * (ei * scratch.sym_grad[j]);
+            }
+        }
+      for (unsigned i = 0; i < n; ++i)
+        for (unsigned j = i + 1; j < n; ++j)
+          K_e(i, j) = K_e(j, i);
     }
 
     /// Output of σ_vm and σ from the displacement gradient (step-8/step-18 pattern).
@@ -355,29 +405,29 @@ namespace seiche::fe
       throw std::invalid_argument("the model has no support and no rigid coupling: it is free "
                                   "to move and a static solution does not exist");
 
-    {
-      DynamicSparsityPattern dsp(dof_handler.n_dofs());
-      DoFTools::make_sparsity_pattern(dof_handler, dsp);
-      SparsityPattern pattern;
-      pattern.copy_from(dsp);
-      stiffness_matrix.reinit(pattern);
-    }
-    {
-      // The condensed pattern on the masters too: what distribute_local_to_global() writes.
-      const types::global_dof_index n_system = dof_handler.n_dofs() + n_masters;
-      DynamicSparsityPattern                dsp(n_system);
-      std::vector<types::global_dof_index>  idx(fe->n_dofs_per_cell());
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        {
-          cell->get_dof_indices(idx);
-          constraints.add_entries_local_to_global(idx, dsp, false);
-        }
-      for (types::global_dof_index m = dof_handler.n_dofs(); m < n_system; ++m)
-        dsp.add(m, m);
-      SparsityPattern pattern;
-      pattern.copy_from(dsp);
-      condensed_matrix.reinit(pattern);
-    }
+    stiffness_matrix.clear();
+    condensed_matrix.clear();
+    if (settings.stiffness_forms != StiffnessForms::condensed)
+      {
+        DynamicSparsityPattern dsp(dof_handler.n_dofs());
+        DoFTools::make_sparsity_pattern(dof_handler, dsp);
+        stiffness_matrix.reinit(dsp);
+      }
+    if (settings.stiffness_forms != StiffnessForms::unconstrained)
+      {
+        // The condensed pattern on the masters too: what distribute_local_to_global() writes.
+        const types::global_dof_index        n_system = dof_handler.n_dofs() + n_masters;
+        DynamicSparsityPattern               dsp(n_system);
+        std::vector<types::global_dof_index> idx(fe->n_dofs_per_cell());
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          {
+            cell->get_dof_indices(idx);
+            constraints.add_entries_local_to_global(idx, dsp, false);
+          }
+        for (types::global_dof_index m = dof_handler.n_dofs(); m < n_system; ++m)
+          dsp.add(m, m);
+        condensed_matrix.reinit(dsp);
+      }
     cholesky.reset();
     unit_motions = UnitMotions();
   }
@@ -387,81 +437,52 @@ namespace seiche::fe
   {
     {
       TimerOutput::Scope t(timer, "assembly");
-      stiffness_matrix = 0;
-      condensed_matrix = 0;
+      const bool         unconstrained = stiffness_matrix.m() > 0;
+      const bool         condensed     = condensed_matrix.m() > 0;
+      if (unconstrained)
+        stiffness_matrix = 0;
+      if (condensed)
+        condensed_matrix = 0;
 
-      struct Scratch
-      {
-        Scratch(const Mapping<dim> &m, const FiniteElement<dim> &f, const Quadrature<dim> &q)
-          : fe_values(m, f, q, update_gradients | update_JxW_values)
-          , sym_grad(f.n_dofs_per_cell())
-          , div(f.n_dofs_per_cell())
-        {}
-        Scratch(const Scratch &s)
-          : fe_values(s.fe_values.get_mapping(), s.fe_values.get_fe(),
-                      s.fe_values.get_quadrature(), s.fe_values.get_update_flags())
-          , sym_grad(s.sym_grad.size())
-          , div(s.div.size())
-        {}
-        FEValues<dim>                        fe_values;
-        std::vector<SymmetricTensor<2, dim>> sym_grad;
-        std::vector<double>                  div;
-      };
       struct Copy
       {
         FullMatrix<double>                   cell_matrix;
         std::vector<types::global_dof_index> dof_indices;
       };
-
-      const double                     lambda = effective_lambda();
-      const double                     mu     = material.mu();
-      const FEValuesExtractors::Vector displacement(0);
-      const unsigned int               n      = fe->n_dofs_per_cell();
-
-      // K_e = Σ_q (λ div φ_i div φ_j + 2 μ ε(φ_i) : ε(φ_j)) JxW; only the lower triangle is
-      // computed, the matrix is symmetric.
+      const double lambda = effective_lambda();
+      const double mu     = material.mu();
       auto worker = [&](const typename DoFHandler<dim>::active_cell_iterator &cell,
-                        Scratch &scratch, Copy &copy) {
+                        StiffnessScratch<dim> &scratch, Copy &copy) {
         scratch.fe_values.reinit(cell);
-        copy.cell_matrix.reinit(n, n);
-        copy.dof_indices.resize(n);
+        cell_stiffness(scratch, lambda, mu, copy.cell_matrix);
+        copy.dof_indices.resize(fe->n_dofs_per_cell());
         cell->get_dof_indices(copy.dof_indices);
-        for (const unsigned q : scratch.fe_values.quadrature_point_indices())
-          {
-            const double JxW = scratch.fe_values.JxW(q);
-            for (unsigned i = 0; i < n; ++i)
-              {
-                scratch.sym_grad[i] = scratch.fe_values[displacement].symmetric_gradient(i, q);
-                scratch.div[i]      = trace(scratch.sym_grad[i]);
-              }
-            for (unsigned i = 0; i < n; ++i)
-              {
-                const double                   ldiv = lambda * scratch.div[i] * JxW;
-                const SymmetricTensor<2, dim> &ei   = scratch.sym_grad[i];
-                for (unsigned j = 0; j <= i; ++j)
-                  copy.cell_matrix(i, j) +=
-                    ldiv * scratch.div[j] + 2 * mu * JxW * (ei * scratch.sym_grad[j]);
-              }
-          }
-        for (unsigned i = 0; i < n; ++i)
-          for (unsigned j = i + 1; j < n; ++j)
-            copy.cell_matrix(i, j) = copy.cell_matrix(j, i);
       };
       auto copier = [&](const Copy &copy) {
-        stiffness_matrix.add(copy.dof_indices, copy.cell_matrix);
-        constraints.distribute_local_to_global(copy.cell_matrix, copy.dof_indices,
-                                               condensed_matrix);
+        if (unconstrained)
+          stiffness_matrix.add(copy.dof_indices, copy.cell_matrix);
+        if (condensed)
+          constraints.distribute_local_to_global(copy.cell_matrix, copy.dof_indices,
+                                                 condensed_matrix);
       };
       WorkStream::run(dof_handler.begin_active(), dof_handler.end(), worker, copier,
-                      Scratch(*mapping, *fe, *quadrature), Copy());
-      stiffness_matrix.compress(VectorOperation::add);
-      condensed_matrix.compress(VectorOperation::add);
-      // Constrained masters (2-D padding) appear in no cell: a unit-scaled diagonal keeps the
-      // condensed matrix regular.
-      for (types::global_dof_index m = dof_handler.n_dofs(); m < condensed_matrix.m(); ++m)
-        if (constraints.is_constrained(m))
-          condensed_matrix.set(m, m, stiffness_matrix.diag_element(0));
-      condensed_matrix.compress(VectorOperation::insert);
+                      StiffnessScratch<dim>(*mapping, *fe, *quadrature), Copy());
+      if (unconstrained)
+        stiffness_matrix.compress(VectorOperation::add);
+      if (condensed)
+        {
+          condensed_matrix.compress(VectorOperation::add);
+          // Constrained masters (2-D padding) appear in no cell: a unit-scaled diagonal keeps
+          // the condensed matrix regular.
+          double scale = 0;
+          for (types::global_dof_index i = 0; i < dof_handler.n_dofs() && scale == 0; ++i)
+            if (!constraints.is_constrained(i))
+              scale = condensed_matrix.diag_element(i);
+          for (types::global_dof_index m = dof_handler.n_dofs(); m < condensed_matrix.m(); ++m)
+            if (constraints.is_constrained(m))
+              condensed_matrix.set(m, m, scale);
+          condensed_matrix.compress(VectorOperation::insert);
+        }
     }
 
     preconditioner_ready = false;
@@ -531,6 +552,14 @@ namespace seiche::fe
     ml.set("null space: dimension", static_cast<int>(n_modes));
     ml.set("null space: vectors", null_space.data());
     ml.set("null space: add default vectors", false);
+    if (!settings.smoothed_aggregation)
+      ml.set("aggregation: damping factor", 0.0);
+    // ML amalgamates dim consecutive rows into one node when the numbering is nodal, which
+    // FESystem's is (the masters come in blocks of dim too).
+    bool nodal = n_rows % dim == 0;
+    for (types::global_dof_index i = 0; i < n_dofs && nodal; ++i)
+      nodal = dof_component[i] == i % dim;
+    ml.set("PDE equations", nodal ? dim : 1);
     preconditioner.initialize(condensed_matrix, ml);
     preconditioner_ready = true;
   }
@@ -543,9 +572,7 @@ namespace seiche::fe
       {
         DynamicSparsityPattern dsp(dof_handler.n_dofs());
         DoFTools::make_sparsity_pattern(dof_handler, dsp);
-        SparsityPattern pattern;
-        pattern.copy_from(dsp);
-        mass_matrix.reinit(pattern);
+        mass_matrix.reinit(dsp);
       }
     mass_matrix = 0;
     // M_e = Σ_q ρ φ_i · φ_j JxW, exact for degree-2p integrands with p + 1 points.
@@ -814,9 +841,14 @@ namespace seiche::fe
         u_g(line.index) = dirichlet(line.index);
     u_g.compress(VectorOperation::insert);
 
-    TrilinosVector b = make_vector(n_dofs);
-    stiffness_matrix.vmult(b, u_g);
-    b.sadd(-1.0, 1.0, f);
+    std::vector<bool> prescribed(n_dofs, false);
+    bool              any_prescribed = false;
+    for (types::global_dof_index i = 0; i < n_dofs; ++i)
+      if (u_g(i) != 0)
+        prescribed[i] = any_prescribed = true;
+    TrilinosVector b = f;
+    if (any_prescribed)
+      b -= stiffness_product_near(prescribed, u_g);
 
     Vector<double> rhs(n_dofs + n_masters);
     for (types::global_dof_index i = 0; i < n_dofs; ++i)
@@ -900,13 +932,15 @@ namespace seiche::fe
                                                        const TrilinosVector &f,
                                                        const Vector3        &reference) const
   {
-    TrilinosVector r = make_vector(dof_handler.n_dofs());
-    stiffness_matrix.vmult(r, u);
+    const IndexSet   &dofs = surface_dofs(surface);
+    std::vector<bool> on_surface(dof_handler.n_dofs(), false);
+    for (const auto i : dofs)
+      on_surface[i] = true;
+    TrilinosVector r = stiffness_product_near(on_surface, u);
     r -= f;
     SurfaceWrench w;
     w.reference_point = reference;
     std::vector<types::global_dof_index> idx(fe->n_dofs_per_cell());
-    const IndexSet                      &dofs = surface_dofs(surface);
     std::vector<bool>                    seen(dof_handler.n_dofs(), false);
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
@@ -928,6 +962,44 @@ namespace seiche::fe
             }
       }
     return w;
+  }
+
+  template <int dim>
+  TrilinosVector ElasticityProblem<dim>::stiffness_product_near(const std::vector<bool> &marked,
+                                                                const TrilinosVector    &u) const
+  {
+    TrilinosVector                       out = make_vector(dof_handler.n_dofs());
+    StiffnessScratch<dim>                scratch(*mapping, *fe, *quadrature);
+    FullMatrix<double>                   K_e;
+    const unsigned                       n = fe->n_dofs_per_cell();
+    std::vector<types::global_dof_index> idx(n);
+    Vector<double>                       u_e(n), r_e(n);
+    const double                         lambda = effective_lambda();
+    const double                         mu     = material.mu();
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        cell->get_dof_indices(idx);
+        if (std::none_of(idx.begin(), idx.end(), [&](const auto i) { return marked[i]; }))
+          continue;
+        scratch.fe_values.reinit(cell);
+        cell_stiffness(scratch, lambda, mu, K_e);
+        for (unsigned i = 0; i < n; ++i)
+          u_e(i) = u(idx[i]);
+        K_e.vmult(r_e, u_e);
+        for (unsigned i = 0; i < n; ++i)
+          out(idx[i]) += r_e(i);
+      }
+    out.compress(VectorOperation::add);
+    return out;
+  }
+
+  template <int dim>
+  const TrilinosWrappers::SparseMatrix &ElasticityProblem<dim>::get_stiffness_matrix() const
+  {
+    if (settings.stiffness_forms == StiffnessForms::condensed)
+      throw std::logic_error("the unconstrained stiffness matrix is assembled only with "
+                             "Settings::stiffness_forms unconstrained or both");
+    return stiffness_matrix;
   }
 
   template <int dim>

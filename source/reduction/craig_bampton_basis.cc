@@ -75,8 +75,12 @@ namespace seiche::reduction
   void CraigBamptonBasis::setup_system()
   {
     TimerOutput::Scope t(timer, "setup");
+    // The basis projects K itself (interior and interface blocks): the condensed static
+    // system is not needed.
+    auto settings            = fe_settings;
+    settings.stiffness_forms = fe::StiffnessForms::unconstrained;
     elasticity = std::make_unique<fe::ElasticityProblem<3>>(triangulation, groups, material,
-                                                            fe_settings);
+                                                            settings);
     // Both interface surfaces rigidly coupled: their DOFs are constrained, i.e. boundary DOFs
     // of the reduction; the 12 node DOFs enter through the unit rigid motions.
     elasticity->setup_system({}, {surfaces[0], surfaces[1]});

@@ -105,6 +105,14 @@ namespace seiche::fe
     unit_motions
   };
 
+  /// Which forms of the stiffness matrix assemble_system() builds.
+  enum class StiffnessForms
+  {
+    condensed,     ///< Cᵀ K C with the supports and couplings: what solve() needs
+    unconstrained, ///< K alone (get_stiffness_matrix()), for a reduction with its own interfaces
+    both
+  };
+
   template <int dim>
   class ElasticityProblem
   {
@@ -113,16 +121,23 @@ namespace seiche::fe
     {
       LinearSolver        solver         = LinearSolver::amg_cg;
       RigidCouplingMethod rigid_coupling = RigidCouplingMethod::master_slave;
-      /// ML smoothed aggregation (amg_cg): drop tolerance of the strength-of-connection
-      /// graph, smoother (an ML name: Chebyshev, symmetric Gauss-Seidel, ...) and its sweeps;
-      /// measured in benchmarks/fe/README.md: threshold 0 (no weak connection dropped) cut
-      /// the load cell's ML set-up by 37 % and its CG iterations from 70 to 53 against 1e-2.
+      /// ML aggregation AMG (amg_cg): drop tolerance of the strength-of-connection graph,
+      /// smoothed or plain aggregation, smoother (an ML name: Chebyshev, symmetric
+      /// Gauss-Seidel, ...) and its sweeps (Chebyshev: the polynomial degree). Measured on the
+      /// load cell in benchmarks/fe/README.md: threshold 0 (no weak connection dropped) cut
+      /// ML's set-up by 37 % and CG from 70 to 53 iterations against 1e-2; plain aggregation
+      /// (the tentative prolongator unsmoothed, Vaněk, Mandel & Brezina 1996 without their
+      /// smoothing step) keeps the coarse operator 5× sparser on degree-2 tetrahedra and cuts
+      /// the set-up 5×, for about twice the CG iterations, which a degree-1 smoother halves
+      /// in cost.
       double       aggregation_threshold = 0;
+      bool         smoothed_aggregation  = false;
       std::string  smoother_type         = "Chebyshev";
-      unsigned int smoother_sweeps       = 2;
+      unsigned int smoother_sweeps       = 1;
       /// ML's setting for higher-order elements (degree > 1 only).
       bool higher_order_elements = true;
       unsigned int degree = 2;
+      StiffnessForms stiffness_forms = StiffnessForms::condensed;
       /// 2-D only: plane stress instead of plane strain.
       bool         plane_stress = false;
       double       relative_tolerance = 1e-10;
@@ -144,9 +159,9 @@ namespace seiche::fe
     void setup_system(const std::vector<Support>     &supports,
                       const std::vector<std::string> &rigid_coupling_surfaces);
 
-    /// Assemble the stiffness matrix (plain and condensed). The AMG preconditioner is set up on
-    /// the first iterative solve, so that users of the matrices alone (e.g. a direct
-    /// factorisation in the reduction) do not pay for it.
+    /// Assemble the stiffness matrix in the forms of Settings::stiffness_forms. The AMG
+    /// preconditioner is set up on the first iterative solve, so that users of the matrices
+    /// alone (e.g. a direct factorisation in the reduction) do not pay for it.
     void assemble_system();
 
     /// Assemble the consistent mass matrix (plain, unconstrained), e.g. for modal analysis.
@@ -210,7 +225,8 @@ namespace seiche::fe
     const dealii::Mapping<dim>             &get_mapping() const { return *mapping; }
     const dealii::FiniteElement<dim>       &get_fe() const { return *fe; }
     const dealii::AffineConstraints<double> &get_constraints() const { return constraints; }
-    const dealii::TrilinosWrappers::SparseMatrix &get_stiffness_matrix() const { return stiffness_matrix; }
+    /// K without constraints; assembled only with StiffnessForms::unconstrained or both.
+    const dealii::TrilinosWrappers::SparseMatrix &get_stiffness_matrix() const;
     const dealii::TrilinosWrappers::SparseMatrix &get_mass_matrix() const { return mass_matrix; }
     const dealii::IndexSet &surface_dofs(const std::string &surface) const;
     const IsotropicElasticMaterial &get_material() const { return material; }
@@ -231,6 +247,13 @@ namespace seiche::fe
                                                    StressPeak *nodal_average) const;
     /// ∫_S dA and ∫_S x dA over a named surface.
     std::pair<double, dealii::Point<dim>> surface_area_and_moment(const std::string &surface) const;
+
+    /// Σ K_e u_e over the cells that hold a marked DoF: K u on the marked DoFs' rows, and on
+    /// every row when u vanishes off the marked DoFs. Reactions and prescribed displacements
+    /// need no global K this way.
+    dealii::TrilinosWrappers::MPI::Vector
+    stiffness_product_near(const std::vector<bool>                     &marked,
+                           const dealii::TrilinosWrappers::MPI::Vector &u) const;
 
     /// Elasticity tensor-free form of σ(ε) = λ tr(ε) I + 2 μ ε, with the plane-stress λ in 2-D.
     double effective_lambda() const;
