@@ -76,7 +76,9 @@ int main(int argc, char **argv)
   // OpenMP defaults that share a busy machine (a short spin at barriers, one thread per
   // available core), by a fresh start of this program where the user has not set them.
   seiche::sph::ensure_openmp_environment(argv);
-  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  // deal.II's task threads (FE assembly, output) on every available core; DEAL_II_NUM_THREADS
+  // still limits them.
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, dealii::numbers::invalid_unsigned_int);
   try
     {
       std::string prm_file, output_override;
