@@ -493,7 +493,7 @@ namespace seiche::fe
   void ElasticityProblem<dim>::setup_preconditioner()
   {
     TimerOutput::Scope t(timer, "preconditioner setup");
-    // Near-null space for smoothed aggregation: the rigid-body modes evaluated at the support
+    // Near-null space for the aggregation: the rigid-body modes evaluated at the support
     // points (ML's "pre-computed" null space).
     // The masters of a rigid coupling take the rigid motion of their reference point c:
     // translation e_k is t = e_k, rotation e_k × x is t = e_k × c with θ = e_k.

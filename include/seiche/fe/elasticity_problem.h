@@ -1,9 +1,10 @@
 // Linear elastostatics on a gmsh (or deal.II) mesh, after deal.II's step-8, with the solver
 // and bookkeeping a production code needs:
 //  - tetrahedra (FE_SimplexP, MappingFE) or hexahedra (FE_Q, MappingQ) of degree 1 or 2;
-//  - assembly in parallel with WorkStream, of the stiffness matrix twice in one pass: plain
-//    (for reactions, K u − f) and with the Dirichlet rows and columns condensed (for CG);
-//  - CG preconditioned with Trilinos ML smoothed aggregation given the rigid-body modes
+//  - assembly in parallel with WorkStream of the stiffness matrix with the supports and
+//    couplings condensed (for the solves), and without them only where a caller needs K itself
+//    (the reduction); reactions K u − f are summed cell by cell on the surface's cells;
+//  - CG preconditioned with Trilinos ML aggregation AMG given the rigid-body modes
 //    (3 translations + 3 rotations in 3-D) built from the DoF support points, since 9.4 has
 //    no helper for the rotations (doc/field_notes.md);
 //  - one setup shared by every load case: supports are fixed for the model, loads vary per
@@ -91,7 +92,7 @@ namespace seiche::fe
   /// How the condensed system K_c x = b of a load case is solved.
   enum class LinearSolver
   {
-    amg_cg,  ///< CG preconditioned with ML smoothed aggregation
+    amg_cg,  ///< CG preconditioned with ML aggregation AMG
     cholesky ///< CHOLMOD supernodal Cholesky, factorised once, back-substitution per solve
   };
 

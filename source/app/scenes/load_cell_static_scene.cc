@@ -195,7 +195,7 @@ namespace seiche::app
                         "Polynomial degree. Linear tetrahedra lock in bending: use 2 for stress.");
       prm.declare_entry("Plane stress", "false", Bool(), "2-D only: plane stress (else plane strain).");
       prm.declare_entry("Solver", "AMG-CG", Selection("AMG-CG|Cholesky"),
-                        "AMG-CG: CG preconditioned with ML smoothed aggregation, one solve per "
+                        "AMG-CG: CG preconditioned with ML aggregation AMG, one solve per "
                         "load case. Cholesky: CHOLMOD's sparse Cholesky factorisation, computed "
                         "once and reused by every load case (more memory). Rigid couplings are "
                         "master-slave constraints in both (benchmarks/fe/README.md).");
