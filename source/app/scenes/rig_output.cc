@@ -38,6 +38,18 @@ namespace seiche::app::platform_scene
       return columns;
     }
 
+    /// The wrench applied to the rig in each window, world frame; the 2-D slice has no side
+    /// force, roll or yaw.
+    template <int dim>
+    std::vector<std::string> coupling_columns()
+    {
+      std::vector<std::string> columns = {"time_s",       "iterations",   "residual",
+                                          "applied_Fx_N", "applied_Fz_N", "applied_My_Nm"};
+      if (dim == 3)
+        columns.insert(columns.end(), {"applied_Fy_N", "applied_Mx_Nm", "applied_Mz_Nm"});
+      return columns;
+    }
+
     std::vector<std::string> platform_columns()
     {
       std::vector<std::string> columns = {"time_s", "x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"};
@@ -153,8 +165,7 @@ namespace seiche::app::platform_scene
     , particle_interval(particle_interval)
     , probes_csv(out / "probes.csv", probe_columns(probes))
     , force_csv(out / "tank_force.csv", {"time_s", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"})
-    , coupling_csv(out / "coupling.csv", {"time_s", "iterations", "residual", "applied_Fx_N",
-                                          "applied_Fz_N", "applied_My_Nm"})
+    , coupling_csv(out / "coupling.csv", coupling_columns<dim>())
     , next_particles(particle_interval)
   {
     if (!probes.wave_gauges.empty())
@@ -202,8 +213,11 @@ namespace seiche::app::platform_scene
     const sph::Wrench &f = w.returned;
     force_csv.add_row({w.end, f.force.x(), f.force.y(), f.force.z(), f.moment.x(), f.moment.y(),
                        f.moment.z()});
-    coupling_csv.add_row({w.end, double(w.iterations), w.residual, w.applied.force.x(),
-                          w.applied.force.z(), w.applied.moment.y()});
+    std::vector<double> row = {w.end, double(w.iterations), w.residual, w.applied.force.x(),
+                               w.applied.force.z(), w.applied.moment.y()};
+    if constexpr (dim == 3)
+      row.insert(row.end(), {w.applied.force.y(), w.applied.moment.x(), w.applied.moment.z()});
+    coupling_csv.add_row(row);
     if (particles_pvd && w.end >= next_particles - 1e-9)
       {
         const std::filesystem::path file = out / "particles" / numbered("particles_", particle_count++);
