@@ -886,6 +886,9 @@ namespace seiche::fe
   template <int dim>
   unsigned int ElasticityProblem<dim>::solve_condensed(const Vector<double> &b, Vector<double> &x)
   {
+    if (condensed_matrix.m() == 0)
+      throw std::logic_error("a solve needs the condensed stiffness matrix (Settings::"
+                             "stiffness_forms condensed or both, then assemble_system())");
     if (settings.solver == LinearSolver::cholesky)
       {
         if (!cholesky)
