@@ -129,8 +129,8 @@ namespace seiche::fe
       /// ML's set-up by 37 % and CG from 70 to 53 iterations against 1e-2; plain aggregation
       /// (the tentative prolongator unsmoothed, Vaněk, Mandel & Brezina 1996 without their
       /// smoothing step) keeps the coarse operator 5× sparser on degree-2 tetrahedra and cuts
-      /// the set-up 5×, for about twice the CG iterations, which a degree-1 smoother halves
-      /// in cost.
+      /// ML's set-up 4×, for about twice the CG iterations, each half the cost with a degree-1
+      /// Chebyshev smoother.
       double       aggregation_threshold = 0;
       bool         smoothed_aggregation  = false;
       std::string  smoother_type         = "Chebyshev";
