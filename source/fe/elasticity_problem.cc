@@ -836,16 +836,18 @@ namespace seiche::fe
     // Cᵀ K C x = Cᵀ (f − K u_g) + w, w the wrench on the masters.
     const types::global_dof_index n_dofs = dof_handler.n_dofs();
     TrilinosVector                u_g    = make_vector(n_dofs);
+    std::vector<bool>             prescribed(n_dofs, false);
+    bool                          any_prescribed = false;
     for (const auto &line : constraints.get_lines())
       if (line.index < n_dofs && line.entries.empty())
-        u_g(line.index) = dirichlet(line.index);
+        {
+          const double value = dirichlet(line.index);
+          u_g(line.index)    = value;
+          if (value != 0)
+            prescribed[line.index] = any_prescribed = true;
+        }
     u_g.compress(VectorOperation::insert);
 
-    std::vector<bool> prescribed(n_dofs, false);
-    bool              any_prescribed = false;
-    for (types::global_dof_index i = 0; i < n_dofs; ++i)
-      if (u_g(i) != 0)
-        prescribed[i] = any_prescribed = true;
     TrilinosVector b = f;
     if (any_prescribed)
       b -= stiffness_product_near(prescribed, u_g);
@@ -943,26 +945,18 @@ namespace seiche::fe
     r -= f;
     SurfaceWrench w;
     w.reference_point = reference;
-    std::vector<types::global_dof_index> idx(fe->n_dofs_per_cell());
-    std::vector<bool>                    seen(dof_handler.n_dofs(), false);
-    for (const auto &cell : dof_handler.active_cell_iterators())
+    for (const auto i : dofs)
       {
-        cell->get_dof_indices(idx);
-        for (unsigned i = 0; i < idx.size(); ++i)
-          if (!seen[idx[i]] && dofs.is_element(idx[i]))
-            {
-              seen[idx[i]]     = true;
-              const unsigned c = fe->system_to_component_index(i).first;
-              Vector3        force{{0, 0, 0}};
-              force[c] = r(idx[i]);
-              Vector3 arm = to_vector3<dim>(support_points[idx[i]]);
-              for (unsigned d = 0; d < 3; ++d)
-                arm[d] -= reference[d];
-              const Vector3 m = cross(arm, force);
-              w.force[c] += force[c];
-              for (unsigned d = 0; d < 3; ++d)
-                w.moment[d] += m[d];
-            }
+        const unsigned c = dof_component[i];
+        Vector3        force{{0, 0, 0}};
+        force[c]    = r(i);
+        Vector3 arm = to_vector3<dim>(support_points[i]);
+        for (unsigned d = 0; d < 3; ++d)
+          arm[d] -= reference[d];
+        const Vector3 m = cross(arm, force);
+        w.force[c] += force[c];
+        for (unsigned d = 0; d < 3; ++d)
+          w.moment[d] += m[d];
       }
     return w;
   }
