@@ -76,6 +76,16 @@ namespace seiche::rig
   }
 
   template <int dim>
+  double water_acoustic_frequency(const sph::RectangularTank &tank, const double depth,
+                                  const double speed_of_sound)
+  {
+    double wavelength = std::min(2. * tank.length, 4. * depth);
+    if (dim == 3)
+      wavelength = std::min(wavelength, 2. * tank.breadth);
+    return speed_of_sound / wavelength;
+  }
+
+  template <int dim>
   void validate_fluid_run(const FluidRunSettings &settings,
                           const std::vector<sph::RigidBodyState> &poses)
   {
@@ -102,6 +112,20 @@ namespace seiche::rig
     c.coupling.validate();
     if (!(c.coupling.multibody_time_step <= 0.01 * c.rig.schedule.period))
       throw std::invalid_argument("Coupling/Multibody time step: expected a step of at most T/100");
+    // The window holds the wrench constant and moves the walls on a secant: with 7 windows per
+    // period of the water's transverse acoustic mode, the tank's rocking on its cells against
+    // that mode grew at rest even with the coupling converged to 1e-10; with 14 and 28 it
+    // decayed (benchmarks/coupling/README.md, 3-D tank).
+    const double f_acoustic = water_acoustic_frequency<dim>(c.tank, c.depth(), c.fluid.speed_of_sound);
+    if (c.coupling.exchange_interval > 0.1 / f_acoustic)
+      throw std::invalid_argument(
+        "Coupling/Exchange interval: " + std::to_string(c.coupling.exchange_interval) +
+        " s is more than a tenth of the period of the water's highest fundamental acoustic mode (" +
+        std::to_string(f_acoustic) + " Hz = c0 / min(2L, 2B, 4d) at c0 = " +
+        std::to_string(c.fluid.speed_of_sound) + " m/s); expected at most " +
+        std::to_string(0.1 / f_acoustic) +
+        " s (with Coupling/Multibody time step no longer), or the tank's rocking on its cells "
+        "against that mode can grow");
     sph::require_tank_inside_domain(c.domain, c.tank, wall_thickness<dim>(c.tank, c.fluid),
                                          dim, poses, "Coupling/Fluid domain");
   }
@@ -240,6 +264,8 @@ namespace seiche::rig
 
   template double wall_thickness<2>(const sph::RectangularTank &, const sph::FluidParameters &);
   template double wall_thickness<3>(const sph::RectangularTank &, const sph::FluidParameters &);
+  template double water_acoustic_frequency<2>(const sph::RectangularTank &, double, double);
+  template double water_acoustic_frequency<3>(const sph::RectangularTank &, double, double);
   template void validate_fluid_run<2>(const FluidRunSettings &, const std::vector<sph::RigidBodyState> &);
   template void validate_fluid_run<3>(const FluidRunSettings &, const std::vector<sph::RigidBodyState> &);
   template FluidRunResult run_fluid<2>(const FluidRunSettings &, FluidObserver<2> *);

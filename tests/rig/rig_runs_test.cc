@@ -135,6 +135,44 @@ TEST(RigRuns, UnreachableMotionIsRefusedBeforeAnyWork)
   EXPECT_NO_THROW(rig::check_motion_reachable(s.rig, *sway(0.087, 1).motion, s.schedule));
 }
 
+// The weakly compressible water's standing sound waves: f = c0 / λ with λ = 2L along the
+// tank, 2B across it (3-D) and 4d in the depth (closed bottom, open surface). A window longer
+// than a tenth of the shortest one's period is refused before any work, in 3-D (the narrow
+// breadth: c0 / 2B = 143 Hz at c0 = 20 m/s) but not in the 2-D slice (c0 / 4d = 12.5 Hz).
+TEST(RigRuns, ExchangeWindowMustResolveTheWatersAcousticModes)
+{
+  rig::FluidRunSettings f;
+  f.rig                          = sway(0.087, 1.0);
+  f.tank                         = {0.874, 0.07, 0.535};
+  f.fill_ratio                   = 0.75;
+  f.fluid.particle_spacing       = 0.02;
+  f.fluid.speed_of_sound         = 20;
+  f.coupling.multibody_time_step = 1e-3;
+  f.coupling.exchange_interval   = 1e-3;
+  EXPECT_NEAR(rig::water_acoustic_frequency<3>(f.tank, f.depth(), 20.), 20. / 0.14, 1e-9);
+  EXPECT_NEAR(rig::water_acoustic_frequency<2>(f.tank, f.depth(), 20.), 20. / (4 * 0.75 * 0.535),
+              1e-9);
+  const auto poses =
+    rig::tank_poses(rig::check_motion_reachable(f.rig.rig, *f.rig.motion, f.rig.schedule));
+  rig::BandSettings band;
+  f.domain = rig::shared_fluid_domain<3>(f, band, Eigen::Vector3d(0.087, 0, 0));
+  try
+    {
+      rig::validate_fluid_run<3>(f, poses);
+      ADD_FAILURE() << "a 1 ms window, 7 per period of c0 / 2B, was accepted in 3-D";
+    }
+  catch (const std::invalid_argument &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("Coupling/Exchange interval"), std::string::npos)
+        << e.what();
+    }
+  f.domain = rig::shared_fluid_domain<2>(f, band, Eigen::Vector3d(0.087, 0, 0));
+  EXPECT_NO_THROW(rig::validate_fluid_run<2>(f, poses));
+  f.coupling.multibody_time_step = f.coupling.exchange_interval = 2.5e-4;
+  f.domain = rig::shared_fluid_domain<3>(f, band, Eigen::Vector3d(0.087, 0, 0));
+  EXPECT_NO_THROW(rig::validate_fluid_run<3>(f, poses));
+}
+
 TEST(RigRuns, TooSmallFluidDomainAndUnitBandRatioAreRefused)
 {
   rig::FluidRunSettings f;

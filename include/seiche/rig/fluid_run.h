@@ -78,9 +78,18 @@ namespace seiche::rig
   TankMotionReach tank_motion_reach(const std::vector<mbd::PoseOffset> &offsets, double sample_step,
                                     const sph::RectangularTank &tank);
 
+  /// The highest fundamental acoustic frequency of the weakly compressible water, c0 over the
+  /// shortest of 2L, 2B (3-D only) and 4d (open surface): the standing sound waves along the
+  /// tank, across it and in the depth. A low c0 puts the transverse one of a narrow 3-D tank
+  /// among the rig's rocking modes (c0 = 19.8 m/s, B = 70 mm: 141 Hz).
+  template <int dim>
+  double water_acoustic_frequency(const sph::RectangularTank &tank, double depth,
+                                  double speed_of_sound);
+
   /// Checks before any work that a fluid run with these settings is valid: tank and Δx,
-  /// probes inside the fluid, coupling settings, Δt_mbd ≤ T/100, the tank inside the domain
-  /// at every pose. Throws std::invalid_argument saying what is wrong.
+  /// probes inside the fluid, coupling settings, Δt_mbd ≤ T/100, the exchange window at most a
+  /// tenth of the period of water_acoustic_frequency, the tank inside the domain at every pose.
+  /// Throws std::invalid_argument saying what is wrong.
   template <int dim>
   void validate_fluid_run(const FluidRunSettings &settings,
                           const std::vector<sph::RigidBodyState> &poses);
