@@ -5,7 +5,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <type_traits>
+
+#if defined(__AVX512F__)
+#  include <immintrin.h>
+#endif
 
 namespace seiche::sph
 {
@@ -51,6 +57,86 @@ namespace seiche::sph
     inline Real max_lanes(Real *a)
     {
       return reduce_lanes(a, [](const Real x, const Real y) { return std::max(x, y); });
+    }
+
+    /// Appends to the arrays `to`, from index `kept` on, the candidates j in [begin, end) of
+    /// the arrays `from` that lie within √limit2 of the box [lo, hi] (and are fluid, where
+    /// fluid_only), in index order; returns the new count. Only the arrays listed in `used`
+    /// are read and written. `from` must hold simd_width entries past `end`, and `to`
+    /// simd_width past the final count: the AVX-512 path loads and stores whole vectors.
+    ///
+    /// The box is the bounding box of a cell's particles i, so no i is nearer to a dropped
+    /// candidate than √limit2: along each axis the distance to the box, max(lo − x, x − hi,
+    /// 0), is at most |x_i − x|, and rounding is monotone, so a limit2 a little above (2h)²
+    /// keeps every candidate that the pair test r² < (2h)² accepts. Both paths keep the
+    /// same candidates in the same order.
+    template <int dim, class Real, std::size_t n_used>
+    std::size_t filter_candidates(const std::array<const Real *, 12> &from,
+                                  const std::uint32_t begin, const std::uint32_t end,
+                                  const std::array<Real *, 12> &to, std::size_t kept,
+                                  const std::array<int, n_used> &used, const Real *lo,
+                                  const Real *hi, const Real limit2, const bool fluid_only)
+    {
+#if defined(__AVX512F__)
+      if constexpr (std::is_same_v<Real, float>)
+        {
+          // The register form of vcompressps, then a plain store of the whole vector (its
+          // tail is overwritten by the next one): the form that compresses into memory is
+          // microcoded and much slower on AMD Zen 4.
+          static_assert(simd_width == 16);
+          const __m512    zero = _mm512_setzero_ps(), limit = _mm512_set1_ps(limit2);
+          const __mmask16 all  = 0xffff;
+          __m512          l[dim], u[dim];
+          for (int d = 0; d < dim; ++d)
+            {
+              l[d] = _mm512_set1_ps(lo[d]);
+              u[d] = _mm512_set1_ps(hi[d]);
+            }
+          for (std::uint32_t j = begin; j < end; j += simd_width)
+            {
+              __m512 r2 = zero;
+              for (int d = 0; d < dim; ++d)
+                {
+                  const __m512 x = _mm512_loadu_ps(from[d] + j);
+                  // max through the zero-masking form with every lane set: the plain
+                  // _mm512_max_ps trips GCC 12's -Wmaybe-uninitialized (its undefined source).
+                  const __m512 e = _mm512_maskz_max_ps(
+                    all, _mm512_maskz_max_ps(all, _mm512_sub_ps(l[d], x), _mm512_sub_ps(x, u[d])),
+                    zero);
+                  r2 = _mm512_add_ps(r2, _mm512_mul_ps(e, e));
+                }
+              __mmask16 keep = _mm512_cmp_ps_mask(r2, limit, _CMP_LT_OQ);
+              if (end - j < simd_width)
+                keep &= __mmask16((1u << (end - j)) - 1u);
+              if (fluid_only)
+                keep &= _mm512_cmp_ps_mask(_mm512_loadu_ps(from[10] + j), zero, _CMP_GT_OQ);
+              if (keep == 0)
+                continue;
+              for (const int a : used)
+                _mm512_storeu_ps(to[a] + kept,
+                                 _mm512_maskz_compress_ps(keep, _mm512_loadu_ps(from[a] + j)));
+              kept += std::size_t(_mm_popcnt_u32(unsigned(keep)));
+            }
+          return kept;
+        }
+#endif
+      for (std::uint32_t j = begin; j < end; ++j)
+        {
+          Real r2 = 0;
+          for (int d = 0; d < dim; ++d)
+            {
+              const Real x = from[d][j];
+              const Real e = std::max(std::max(lo[d] - x, x - hi[d]), Real(0));
+              r2           = r2 + e * e;
+            }
+          if (r2 < limit2 && (!fluid_only || from[10][j] > Real(0)))
+            {
+              for (const int a : used)
+                to[a][kept] = from[a][j];
+              ++kept;
+            }
+        }
+      return kept;
     }
 
     /// Particles per chunk of the loops that each thread runs over its own contiguous range
@@ -565,85 +651,102 @@ namespace seiche::sph
             Real(-prm.reference_density * g[d] / (prm.speed_of_sound * prm.speed_of_sound));
       }
 
-    // Per cell: the candidates of its neighbour block are gathered once into a buffer padded
-    // to a multiple of the SIMD width (padding far away, so it never interacts), then every
-    // particle of the cell runs one branch-free loop over the whole buffer.
+    // Per cell: the candidates of its neighbour block that can interact with the cell's
+    // particles are copied into a dense buffer padded to a multiple of the SIMD width
+    // (padding far away, so it never interacts), then every particle of the cell runs one
+    // branch-free loop over the whole buffer. A candidate is kept if it lies within 2h of the
+    // bounding box of the cell's particles, and, in a cell of wall particles only, if it is
+    // fluid (walls interact with fluid only; a wall cell has no fluid particle in most of its
+    // block). In 3-D a particle's support, the sphere of radius 2h, fills only 4π/3 (2h)³ /
+    // (6h)³ = 16 % of the 3 × 3 × 3 block of 2h cells (35 % of the 3 × 3 block in 2-D); the
+    // box test keeps (8 + 48 + 24π + 32π/3) h³ / 216 h³ = 76 % of a full block, and with the
+    // wall cells' fluid-only buffers the tank's pair loop evaluates 2.5 times fewer
+    // candidates per particle. (Splitting a cell's particles into the octants of their box,
+    // each with its own buffer, evaluates half as many again but costs as much in filtering
+    // as it saves.) The candidates keep their block order, so each particle's sums run in an
+    // order that does not depend on the thread count.
     constexpr std::size_t width = simd_width;
-    constexpr Real       far   = Real(1e6);
+    constexpr Real        far   = Real(1e6);
     // Rows of the neighbour block: (2k+1)^(dim−1), k ≤ 2 cells per support.
     constexpr std::size_t max_ranges = dim == 2 ? 5 : 25;
-    std::uint64_t         count  = 0;
-    double                a_max2 = 0, c_max = 0, visc_max = 0;
-    const unsigned int    thread = unsigned(omp_get_thread_num());
+    // The arrays of a buffer: positions and velocities (0..dim−1, 3..3+dim−1), then ρ, p, c,
+    // m, the fluid flag and 1/ρ (6..11); `used` lists those of this dimension.
+    constexpr std::array<int, 2 * dim + 6> used = [] {
+      std::array<int, 2 * dim + 6> a{};
+      for (int d = 0; d < dim; ++d)
+        {
+          a[d]       = d;
+          a[dim + d] = 3 + d;
+        }
+      for (int k = 0; k < 6; ++k)
+        a[2 * dim + k] = 6 + k;
+      return a;
+    }();
+    // The padding of each array: far away, at rest, ρ = 1, nothing else.
+    constexpr std::array<Real, 12> pad{far, far, far, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    std::array<const Real *, 12> source{};
+    for (int d = 0; d < dim; ++d)
+      {
+        source[d]     = fpos[d].data();
+        source[3 + d] = fvel[d].data();
+      }
+    source[6]  = frho.data();
+    source[7]  = fpress.data();
+    source[8]  = fsound.data();
+    source[9]  = fmass.data();
+    source[10] = ffluid.data();
+    source[11] = finv_rho.data();
+    // (2h)² and a little, for the box test (filter_candidates).
+    const Real         filter2 = support2 * Real(1.0001);
+    std::uint64_t      count   = 0;
+    double             a_max2 = 0, c_max = 0, visc_max = 0;
+    const unsigned int thread = unsigned(omp_get_thread_num());
     {
-      auto &buffer = pair_buffers[thread];
-      Real *B[12];
+      auto                  &buffer = pair_buffers[thread];
+      std::array<Real *, 12> D{};
 #pragma omp for schedule(guided, 4) nowait
       for (std::size_t k = 0; k < cells.n_occupied_cells(); ++k)
         {
           const std::uint32_t cell  = cells.occupied_cell(k);
           const std::uint32_t first = cells.cell_begin(cell), last = cells.cell_end(cell);
-          // The block's contiguous index ranges, then each array copied range by range.
+          // The block's contiguous index ranges.
           std::array<std::pair<std::uint32_t, std::uint32_t>, max_ranges> ranges;
           std::size_t n_ranges = 0, len = 0;
           cells.for_each_neighbour_range(cell, [&](const std::uint32_t b, const std::uint32_t e) {
             ranges[n_ranges++] = {b, e};
             len += e - b;
           });
-          const std::size_t padded = (len + width - 1) / width * width;
-          for (auto &v : buffer)
-            if (v.size() < padded + width)
-              v.resize(padded + width);
-          for (int k = 0; k < 12; ++k)
-            B[k] = buffer[k].data();
-          // Whole SIMD widths are copied (the source arrays are padded); what a range copies
-          // beyond its end is overwritten by the next range or by the padding.
-          const auto gather = [&](const Real *source, Real *target, const Real pad) {
-            std::size_t fill = 0;
-            for (std::size_t r = 0; r < n_ranges; ++r)
-              {
-                const Real       *from = source + ranges[r].first;
-                const std::size_t size = ranges[r].second - ranges[r].first;
-                for (std::size_t k = 0; k < size; k += width)
-#pragma omp simd
-                  for (std::size_t l = 0; l < width; ++l)
-                    target[fill + k + l] = from[k + l];
-                fill += size;
-              }
-#pragma omp simd
-            for (std::size_t k = fill; k < padded; ++k)
-              target[k] = pad;
-          };
-          for (int d = 0; d < dim; ++d)
+          for (const int a : used)
             {
-              gather(fpos[d].data(), B[d], far);
-              gather(fvel[d].data(), B[3 + d], Real(0));
+              if (buffer[a].size() < len + width)
+                buffer[a].resize(len + width);
+              D[a] = buffer[a].data();
             }
-          gather(frho.data(), B[6], Real(1));
-          gather(fpress.data(), B[7], Real(0));
-          gather(fsound.data(), B[8], Real(0));
-          gather(fmass.data(), B[9], Real(0));
-          gather(ffluid.data(), B[10], Real(0));
-          gather(finv_rho.data(), B[11], Real(1));
-          // Walls interact with fluid only: a dry wall cell has nothing to compute.
-          bool any_fluid = false;
-          for (std::size_t r = 0; r < n_ranges && !any_fluid; ++r)
-            any_fluid = std::any_of(ffluid.begin() + ranges[r].first,
-                                    ffluid.begin() + ranges[r].second,
-                                    [](const Real f) { return f > Real(0); });
-          if (!any_fluid)
+          // The bounding box of the cell's particles, and whether any is fluid.
+          std::array<Real, dim> lo, hi;
+          lo.fill(std::numeric_limits<Real>::max());
+          hi.fill(std::numeric_limits<Real>::lowest());
+          bool cell_fluid = false;
+          for (std::uint32_t i = first; i < last; ++i)
             {
-              for (std::uint32_t i = first; i < last; ++i)
+              for (int d = 0; d < dim; ++d)
                 {
-                  for (int d = 0; d < dim; ++d)
-                    acc[d][i] = Real(0);
-                  drho[i] = visc_rate[i] = Real(0);
-                  c_max                  = std::max(c_max, double(fsound[i]));
+                  lo[d] = std::min(lo[d], fpos[d][i]);
+                  hi[d] = std::max(hi[d], fpos[d][i]);
                 }
-              continue;
+              cell_fluid = cell_fluid || ffluid[i] > Real(0);
             }
-          const Real *X0 = B[0], *X1 = B[1], *X2 = B[2], *V0 = B[3], *V1 = B[4], *V2 = B[5],
-                      *R = B[6], *P = B[7], *C = B[8], *M = B[9], *FL = B[10], *IR = B[11];
+          std::size_t kept = 0;
+          for (std::size_t r = 0; r < n_ranges; ++r)
+            kept = filter_candidates<dim>(source, ranges[r].first, ranges[r].second, D, kept,
+                                          used, lo.data(), hi.data(), filter2, !cell_fluid);
+          // A dry wall cell has an empty buffer: its particles' sums are zero.
+          const std::size_t padded = (kept + width - 1) / width * width;
+          for (const int a : used)
+            std::fill(D[a] + kept, D[a] + padded, pad[a]);
+          const Real *X0 = D[0], *X1 = D[1], *X2 = D[dim - 1], *V0 = D[3], *V1 = D[4],
+                     *V2 = D[3 + dim - 1], *R = D[6], *P = D[7], *C = D[8], *M = D[9],
+                     *FL = D[10], *IR = D[11];
 
           // The neighbour count of the cell's particles, per lane.
           alignas(64) Real an[width] = {};

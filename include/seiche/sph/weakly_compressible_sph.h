@@ -261,7 +261,8 @@ namespace seiche::sph
       std::size_t   flagged = 0, not_finite = 0, outside = 0;
     };
     std::vector<ThreadTotals> totals;
-    /// Per thread, the pair loop's gathered neighbour block (12 arrays).
+    /// Per thread, the pair loop's candidates of a cell, filtered from its neighbour block
+    /// (12 arrays).
     std::vector<std::array<std::vector<PairReal>, 12>> pair_buffers;
     /// Per chunk of particles and body, the wall particles' wrench.
     std::vector<Wrench> wrench_partials;
