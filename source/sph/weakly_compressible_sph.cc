@@ -662,9 +662,9 @@ namespace seiche::sph
     // box test keeps (8 + 48 + 24π + 32π/3) h³ / 216 h³ = 76 % of a full block, and with the
     // wall cells' fluid-only buffers the tank's pair loop evaluates 2.5 times fewer
     // candidates per particle. (Splitting a cell's particles into the octants of their box,
-    // each with its own buffer, evaluates half as many again but costs as much in filtering
-    // as it saves.) The candidates keep their block order, so each particle's sums run in an
-    // order that does not depend on the thread count.
+    // each with its own buffer, halves the candidates again, but its eight filter passes cost
+    // as much as that saves: benchmarks/sph/README.md.) The candidates keep their block
+    // order, so each particle's sums run in an order that does not depend on the thread count.
     constexpr std::size_t width = simd_width;
     constexpr Real        far   = Real(1e6);
     // Rows of the neighbour block: (2k+1)^(dim−1), k ≤ 2 cells per support.
