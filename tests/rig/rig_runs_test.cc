@@ -135,11 +135,11 @@ TEST(RigRuns, UnreachableMotionIsRefusedBeforeAnyWork)
   EXPECT_NO_THROW(rig::check_motion_reachable(s.rig, *sway(0.087, 1).motion, s.schedule));
 }
 
-// The weakly compressible water's standing sound waves: f = c0 / λ with λ = 2L along the
-// tank, 2B across it (3-D) and 4d in the depth (closed bottom, open surface). A window longer
-// than a tenth of the shortest one's period is refused before any work, in 3-D (the narrow
-// breadth: c0 / 2B = 143 Hz at c0 = 20 m/s) but not in the 2-D slice (c0 / 4d = 12.5 Hz).
-TEST(RigRuns, ExchangeWindowMustResolveTheWatersAcousticModes)
+// The reference tank (75 % full) on the swaying rig at Δx = 20 mm, c0 = 20 m/s, with
+// Δt_mbd = H = 1 ms.
+namespace
+{
+rig::FluidRunSettings reference_tank_run()
 {
   rig::FluidRunSettings f;
   f.rig                          = sway(0.087, 1.0);
@@ -149,6 +149,17 @@ TEST(RigRuns, ExchangeWindowMustResolveTheWatersAcousticModes)
   f.fluid.speed_of_sound         = 20;
   f.coupling.multibody_time_step = 1e-3;
   f.coupling.exchange_interval   = 1e-3;
+  return f;
+}
+} // namespace
+
+// The weakly compressible water's standing sound waves: f = c0 / λ with λ = 2L along the
+// tank, 2B across it (3-D) and 4d in the depth (closed bottom, open surface). A window longer
+// than a tenth of the shortest one's period is refused before any work, in 3-D (the narrow
+// breadth: c0 / 2B = 143 Hz at c0 = 20 m/s) but not in the 2-D slice (c0 / 4d = 12.5 Hz).
+TEST(RigRuns, ExchangeWindowMustResolveTheWatersAcousticModes)
+{
+  rig::FluidRunSettings f = reference_tank_run();
   EXPECT_NEAR(rig::water_acoustic_frequency<3>(f.tank, f.depth(), 20.), 20. / 0.14, 1e-9);
   EXPECT_NEAR(rig::water_acoustic_frequency<2>(f.tank, f.depth(), 20.), 20. / (4 * 0.75 * 0.535),
               1e-9);
@@ -175,13 +186,7 @@ TEST(RigRuns, ExchangeWindowMustResolveTheWatersAcousticModes)
 
 TEST(RigRuns, TooSmallFluidDomainAndUnitBandRatioAreRefused)
 {
-  rig::FluidRunSettings f;
-  f.rig                          = sway(0.087, 1.0);
-  f.tank                         = {0.874, 0.07, 0.535};
-  f.fluid.particle_spacing       = 0.02;
-  f.fluid.speed_of_sound         = 20;
-  f.coupling.multibody_time_step = 1e-3;
-  f.coupling.exchange_interval   = 1e-3;
+  rig::FluidRunSettings f = reference_tank_run();
   const auto poses =
     rig::tank_poses(rig::check_motion_reachable(f.rig.rig, *f.rig.motion, f.rig.schedule));
 
