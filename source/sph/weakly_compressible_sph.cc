@@ -323,6 +323,13 @@ namespace seiche::sph
         acc[d].resize(n);
         if (prm.particle_shifting != ParticleShifting::none)
           shift[d].resize(n);
+        if (prm.wall_boundary == WallBoundary::mdbc)
+          approach_normal[d].resize(n);
+      }
+    if (prm.wall_boundary == WallBoundary::mdbc)
+      {
+        approach_speed.resize(n);
+        approaching.resize(n);
       }
     rho0.resize(n);
     m0.resize(n);
@@ -430,6 +437,7 @@ namespace seiche::sph
     const std::vector<RigidBodyState> states = body_states(time);
     tank_acceleration                        = tank_acceleration_at(time);
     placed_states                            = states;
+    placed_accelerations                     = body_accelerations(time);
     const std::size_t n                      = rho.size();
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
@@ -447,36 +455,55 @@ namespace seiche::sph
   // ---- Modified dynamic boundary conditions (mDBC; English et al. 2022, §2.2) ----
   //
   // Each wall particle w has a ghost node g mirrored into the fluid across the boundary
-  // interface (DynamicBoundaryWall::ghost_nodes). At g the density and its gradient are
-  // interpolated from the fluid particles j by the first-order kernel-corrected sum (Liu and
-  // Liu 2006): from ρ_j ≈ ρ_g + (x_j − x_g)·∇ρ_g tested with V_j W_gj and V_j ∇_g W_gj,
+  // interface (DynamicBoundaryWall::ghost_nodes). At g the density is interpolated from the
+  // fluid particles j by the first-order kernel-corrected sum (Liu and Liu 2006): from
+  // ρ_j ≈ ρ_g + (x_j − x_g)·∇ρ_g tested with V_j W_gj and V_j ∇_g W_gj,
   //   Σ_j V_j [W; ∇W] [1, (x_j − x_g)ᵀ] [ρ_g; ∇ρ_g] = Σ_j m_j [W; ∇W],
-  // a (dim+1)² system. The wall particle then takes ρ_w = ρ_g + (x_w − x_g)·∇ρ_g, which
-  // continues the fluid's hydrostatic gradient into the wall instead of the DBC continuity
-  // update, so the wall's pressure balances the fluid without the DBC gap. Where the system
-  // is ill-conditioned (few fluid neighbours on one side) the Shepard value Σ m_j W / Σ V_j W
-  // is used; a wall particle whose ghost sees no fluid gets ρ0. The wall's velocity stays the
-  // body's (no-slip through the viscosity, as DBC).
+  // a (dim+1)² system of which ρ_g is the first unknown. The wall particle takes the pressure
+  // at g continued into the wall by the momentum balance of the fluid at rest in its body's
+  // frame, and the density of that pressure by the Tait equation:
+  //   p_w = p(ρ_g) + ρ0 (g − a_b)·(x_w − x_g),        ρ_w = p⁻¹(p_w),
+  // with a_b the acceleration of the wall's body (the pressure cloning of DualSPHysics 5.4's
+  // mDBC). English et al. continue ρ_g with the fitted gradient ∇ρ_g instead; in the impacts
+  // of a resonant sway that gradient is noise, and the walls let the fluid through
+  // (benchmarks/sph/README.md, "mDBC through the impacts"). Where the fluid around g is sparse
+  // (Σ_j V_j W_gj < 0.1) or the system is ill-conditioned, ρ_g is the Shepard value
+  // Σ m_j W / Σ V_j W (not below ρ0 where sparse, so that a splash cannot pull on a wall);
+  // a ghost that sees no fluid gives ρ_g = ρ0. The wall's velocity stays the body's
+  // (no-slip through the viscosity, as DBC).
   namespace
   {
     /// |det| below this falls back to the Shepard value; the matrix is dimensionless (its
     /// entries scale as 1, h and 1/h in a pattern whose determinant is h-free). DualSPHysics'
     /// first-order limit is the same 1e-3.
     constexpr double mdbc_determinant_threshold = 1e-3;
+    /// A kernel sum Σ V_j W_gj below this is a sparse support (DualSPHysics 5.4: 0.1).
+    constexpr double mdbc_sparse_kernel_sum = 0.1;
   } // namespace
 
   template <int dim>
   void WeaklyCompressibleSPH<dim>::mdbc_wall_densities(
     const std::array<std::vector<double>, dim> &x, std::vector<double> &r,
     const std::vector<float> &mass, const std::vector<std::int32_t> &body,
-    const std::vector<std::int32_t> &slot, const std::vector<RigidBodyState> &states)
+    const std::vector<std::int32_t> &slot, const std::vector<RigidBodyState> &states,
+    const std::vector<Eigen::Vector3d> &accelerations)
   {
     if (prm.wall_boundary != WallBoundary::mdbc)
       return;
     if (prm.kernel == KernelType::wendland)
-      mdbc_wall_densities_with(WendlandKernel<dim>(h), x, r, mass, body, slot, states);
+      mdbc_wall_densities_with(WendlandKernel<dim>(h), x, r, mass, body, slot, states, accelerations);
     else
-      mdbc_wall_densities_with(CubicSplineKernel<dim>(h), x, r, mass, body, slot, states);
+      mdbc_wall_densities_with(CubicSplineKernel<dim>(h), x, r, mass, body, slot, states,
+                               accelerations);
+  }
+
+  template <int dim>
+  std::vector<Eigen::Vector3d> WeaklyCompressibleSPH<dim>::body_accelerations(const double time) const
+  {
+    std::vector<Eigen::Vector3d> a;
+    for (const auto &b : bodies)
+      a.push_back(b.acceleration_at(time));
+    return a;
   }
 
   // Every wall particle's sums run over its ghost's neighbour block in cell order, on any
@@ -488,13 +515,17 @@ namespace seiche::sph
   void WeaklyCompressibleSPH<dim>::mdbc_wall_densities_with(
     const Kernel &kernel, const std::array<std::vector<double>, dim> &x, std::vector<double> &r,
     const std::vector<float> &mass, const std::vector<std::int32_t> &body,
-    const std::vector<std::int32_t> &slot, const std::vector<RigidBodyState> &states)
+    const std::vector<std::int32_t> &slot, const std::vector<RigidBodyState> &states,
+    const std::vector<Eigen::Vector3d> &accelerations)
   {
     using Matrix = Eigen::Matrix<double, dim + 1, dim + 1>;
     using Vector = Eigen::Matrix<double, dim + 1, 1>;
     const std::size_t n        = r.size();
-    const double      support2 = 4. * h * h, inv_h = 1. / h;
-#pragma omp for schedule(static)
+    const double      support2 = 4. * h * h, inv_h = 1. / h, rho_ref = prm.reference_density;
+    // First ρ_g into r[i], then p_w and ρ_w in a second loop: the second's pow calls kept out
+    // of the first's loop over the candidates, whose registers they would spill (3× slower
+    // in 3-D). Both loops are static over the same range: each thread finds its own ρ_g.
+#pragma omp for schedule(static) nowait
     for (std::size_t i = 0; i < n; ++i)
       {
         if (body[i] < 0)
@@ -526,18 +557,99 @@ namespace seiche::sph
                 b += double(mass[j]) * test;
               }
           });
-        double rho_w = prm.reference_density;
-        if (std::abs(a.determinant()) >= mdbc_determinant_threshold)
+        const double kernel_sum = a(0, 0);
+        double       rho_g      = rho_ref;
+        if (kernel_sum > 0 && kernel_sum < mdbc_sparse_kernel_sum)
+          rho_g = std::max(rho_ref, b[0] / kernel_sum);
+        else if (kernel_sum > 0 && std::abs(a.determinant()) >= mdbc_determinant_threshold)
+          rho_g = (a.inverse() * b)[0];
+        else if (kernel_sum > 0)
+          rho_g = b[0] / kernel_sum;
+        r[i] = rho_g;
+      }
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        if (body[i] < 0)
+          continue;
+        const Point g = DynamicBoundaryWall<dim>::world_point(
+          states[body[i]], bodies[body[i]].ghost_nodes()[slot[i]]);
+        const Point body_force = from_3d<dim>(Eigen::Vector3d(prm.gravity - accelerations[body[i]]));
+        double      p_w        = eos.pressure(r[i]);
+        for (int k = 0; k < dim; ++k)
+          p_w += rho_ref * body_force[k] * (x[k][i] - g[k]);
+        r[i] = eos.density(std::max(p_w, -0.999 * eos.b));
+      }
+  }
+
+  // Penetration control of the mDBC walls (in the manner of DualSPHysics 5.4's for its mDBC,
+  // where a fluid particle's approach to the first wall layer is reflected): a fluid particle
+  // i within 1.25 Δx of a wall particle w of the first layer (|n_w| < 1.75 Δx, n_w = x_g − x_w
+  // its ghost offset, normal n̂ = n_w/|n_w|), nearer to it along n̂ than 0.75 |n_w| (the fluid
+  // rests at |n_w| = Δx), and moving towards it, (u_i − v_w)·n̂ < 0, leaves the corrector with
+  // at least the reflected normal velocity v_w·n̂ − (u_i − v_w)·n̂, averaged over those walls,
+  // along their mean normal. The pressure alone cannot stop such a particle within a step in
+  // a roof impact: without this the resonant sway loses particles through the roof. The
+  // search covers only the cells within 1.5 Δx of the particle (its motion since the sort
+  // is far below the margin), a few cells instead of the 3^dim block.
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::approach_limits(const std::vector<RigidBodyState> &states)
+  {
+    const std::size_t n  = rho.size();
+    const double      dx = prm.particle_spacing;
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        approaching[i] = 0;
+        if (body_of[i] >= 0)
+          continue;
+        Point xi, ui;
+        for (int k = 0; k < dim; ++k)
           {
-            const Vector s = a.inverse() * b; // ρ_g, ∇ρ_g
-            Point        w_minus_g;
-            for (int k = 0; k < dim; ++k)
-              w_minus_g[k] = x[k][i] - g[k];
-            rho_w = s[0] + w_minus_g.dot(s.template tail<dim>());
+            xi[k] = pos[k][i];
+            ui[k] = vel[k][i];
           }
-        else if (a(0, 0) > 0)
-          rho_w = b[0] / a(0, 0);
-        r[i] = rho_w;
+        Point        normal_sum = Point::Zero();
+        double       speed_sum  = 0;
+        unsigned int count      = 0;
+        cells.for_each_range_near(
+          xi.data(), 1.5 * dx, [&](const std::uint32_t first, const std::uint32_t last) {
+            for (std::uint32_t j = first; j < last; ++j)
+              {
+                if (body_of[j] < 0)
+                  continue;
+                Point xj, vj;
+                for (int k = 0; k < dim; ++k)
+                  {
+                    xj[k] = pos[k][j];
+                    vj[k] = vel[k][j];
+                  }
+                const Point d = xi - xj;
+                if (!(d.squaredNorm() < 1.5625 * dx * dx))
+                  continue;
+                const Point nj = DynamicBoundaryWall<dim>::world_point(
+                                   states[body_of[j]], bodies[body_of[j]].ghost_nodes()[wall_slot[j]]) -
+                                 xj;
+                const double ln = nj.norm();
+                if (!(ln > 0 && ln < 1.75 * dx))
+                  continue;
+                const Point  n_hat = nj / ln;
+                const double un    = (ui - vj).dot(n_hat);
+                if (!(n_hat.dot(d) < 0.75 * ln && un < 0))
+                  continue;
+                normal_sum += n_hat;
+                speed_sum += vj.dot(n_hat) - un;
+                ++count;
+              }
+          });
+        const double norm = normal_sum.norm();
+        if (count > 0 && norm > 0)
+          {
+            approaching[i] = 1;
+            for (int k = 0; k < dim; ++k)
+              approach_normal[k][i] = normal_sum[k] / norm;
+            approach_speed[i] = speed_sum / count;
+          }
       }
   }
   // ---- end of mDBC ----
@@ -588,7 +700,7 @@ namespace seiche::sph
     reset_totals(team);
 #pragma omp parallel num_threads(team)
     {
-      mdbc_wall_densities(pos, rho, m, body_of, wall_slot, placed_states);
+      mdbc_wall_densities(pos, rho, m, body_of, wall_slot, placed_states, placed_accelerations);
       mirror(pos, vel, rho, m, body_of);
       pair_loop(tank_acceleration, false);
     }
@@ -953,12 +1065,13 @@ namespace seiche::sph
       bodies[b].record_wrench(w[b], dt);
   }
 
-  // One step in one parallel region with eight barriers (ten with mDBC), when no guard fires
-  // (else the step ends with the serial exclusion, the sort and the evaluation):
+  // One step in one parallel region with eight barriers (eleven with mDBC), when no guard
+  // fires (else the step ends with the serial exclusion, the sort and the evaluation):
   //   predictor, walls at t + dt/2                                   (static)      | barrier
   //   mDBC only: wall densities from the ghost nodes                 (static)      | barrier
   //   mirrors                                                        (static)      | barrier
   //   rates at t + dt/2                                              (guided)      | barrier
+  //   mDBC only: penetration control                                 (static)      | barrier
   //   per chunk: wrench, corrector, walls at t + dt, guards, binning (own range)   | barrier
   //   prefix sums of the cell counts, occupied cells                               | 2 barriers
   //   sorted copies                                                  (own range)   | barrier
@@ -990,6 +1103,9 @@ namespace seiche::sph
         moved_end[b]  = !same_state(end[b], half[b]);
       }
     placed_states = end;
+    const std::vector<Eigen::Vector3d> body_acc_half = body_accelerations(t_half),
+                                       body_acc_end  = body_accelerations(t_end);
+    placed_accelerations                             = body_acc_end;
     const Eigen::Vector3d acc_half = tank_acceleration_at(t_half), acc_end = tank_acceleration_at(t_end);
     const unsigned int    max_team = team_size();
     const unsigned int team = adaptive_threads && max_team > 1 ? tuner.next(max_team) : max_team;
@@ -1031,9 +1147,11 @@ namespace seiche::sph
                 place_wall_particle(i, half);
             }
         }
-      mdbc_wall_densities(pos, rho, m, body_of, wall_slot, half);
+      mdbc_wall_densities(pos, rho, m, body_of, wall_slot, half, body_acc_half);
       mirror(pos, vel, rho, m, body_of);
       pair_loop(acc_half, true);
+      if (prm.wall_boundary == WallBoundary::mdbc)
+        approach_limits(half);
       if (prm.particle_shifting != ParticleShifting::none)
         shifting_displacements(dt);
 
@@ -1056,8 +1174,18 @@ namespace seiche::sph
                   rho[i]    = r;
                   double v2 = 0;
                   for (int d = 0; d < dim; ++d)
+                    vel[d][i] = vel0[d][i] + dt * acc[d][i];
+                  if (prm.wall_boundary == WallBoundary::mdbc && approaching[i])
                     {
-                      vel[d][i] = vel0[d][i] + dt * acc[d][i];
+                      double vn = 0;
+                      for (int d = 0; d < dim; ++d)
+                        vn += vel[d][i] * approach_normal[d][i];
+                      if (vn < approach_speed[i])
+                        for (int d = 0; d < dim; ++d)
+                          vel[d][i] += (approach_speed[i] - vn) * approach_normal[d][i];
+                    }
+                  for (int d = 0; d < dim; ++d)
+                    {
                       pos[d][i] = pos0[d][i] + 0.5 * dt * (vel[d][i] + vel0[d][i]);
                       v2 += vel[d][i] * vel[d][i];
                     }
@@ -1101,7 +1229,7 @@ namespace seiche::sph
             copy_particle(i, cells.place(thread, i));
           // The sorted state is in pos0 …, swapped in once the region ends.
 #pragma omp barrier
-          mdbc_wall_densities(pos0, rho0, m0, body_of0, wall_slot0, end);
+          mdbc_wall_densities(pos0, rho0, m0, body_of0, wall_slot0, end, body_acc_end);
           mirror(pos0, vel0, rho0, m0, body_of0);
           pair_loop(acc_end, false);
           if (thread == 0)

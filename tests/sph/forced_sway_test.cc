@@ -12,7 +12,10 @@
 // what the modal sum gives with that detuned ω1 (within 1 %). So the test checks: the forcing
 // harmonic within 5 % of the modal sum with the fitted ω1 (the linear response is that of the
 // code's own first mode), and ω1 within 7 % and the forcing harmonic within 12 % of linear
-// theory, bounds set by that known bias; tighten them when the bias is fixed.
+// theory, bounds set by that known bias. With the mDBC walls (FluidParameters::WallBoundary::
+// mdbc), h/Δx = 1.70 and no artificial viscosity, the walls' part of the bias goes (the free
+// period within 1 %, benchmarks/sph/README.md), and the second test holds the targets
+// themselves.
 #include <seiche/base/physical_constants.h>
 #include <seiche/sph/linear_sloshing.h>
 #include <seiche/sph/oscillation_fit.h>
@@ -25,42 +28,67 @@
 
 using namespace seiche::sph;
 
+namespace
+{
+  struct ForcedSwayResult
+  {
+    double harmonic, linear, detuned, omega, omega_linear;
+  };
+
+  /// The tank swayed with A = 5 mm, T = 1.5 s after 0.5 s at rest at Δx = 8 mm, Fx fitted after
+  /// the ramp over 4.5 s; the forcing harmonic against linear theory (`linear`) and against the
+  /// same modal sum with the fitted first mode (`detuned`).
+  ForcedSwayResult forced_sway(FluidParameters prm, const char *label)
+  {
+    constexpr double L = test_support::reference_length, d = test_support::reference_depth,
+                     B = test_support::reference_breadth;
+    const double     g = seiche::physical_constants::gravity;
+    const double     A = 0.005, T = 1.5, t0 = 0.5;
+    const double     w      = 2. * M_PI / T;
+    const auto       record = test_support::forced_sway_record(prm, A, T, t0, 4.5);
+    const double     w1     = linear_sloshing_frequency(1, L, d, g);
+    const double     w3     = linear_sloshing_frequency(3, L, d, g);
+    OscillationFitOptions options;
+    options.frequency_ratios  = {w3 / w1};
+    options.fixed_frequencies = {w};
+    options.decay             = true;
+    const OscillationFit fit  = fit_oscillation(record.s, record.fx, 0.8 * w1, 1.25 * w1, options);
+
+    const double m       = 1000. * L * B * d;
+    const double bracket = sway_force_amplification(L, d, w, g);
+    // The same modal sum with the fitted ω1 in place of the linear one (mode 1's term, sloshing
+    // mass m1/m = 8 tanh(k1 d)/(π² k1 d)).
+    const double k1 = M_PI / L, m1 = 8. * std::tanh(k1 * d) / (M_PI * M_PI * k1 * d);
+    const ForcedSwayResult r{
+      fit.fixed_amplitudes[0], bracket * m * A * w * w,
+      (bracket + m1 * w * w * (1. / (fit.omega * fit.omega - w * w) - 1. / (w1 * w1 - w * w))) * m *
+        A * w * w,
+      fit.omega, w1};
+    std::cout << label << ", forced sway T = " << T << " s: forcing harmonic " << r.harmonic
+              << " N (linear theory " << r.linear << " N, " << 100. * (r.harmonic / r.linear - 1.)
+              << " %; with the fitted first mode " << r.detuned << " N, "
+              << 100. * (r.harmonic / r.detuned - 1.) << " %); free mode 1 " << fit.omega
+              << " rad/s (linear " << w1 << " rad/s, " << 100. * (fit.omega / w1 - 1.)
+              << " %), damping ratio " << fit.decay_rate / fit.omega << "\n";
+    return r;
+  }
+} // namespace
+
 TEST(ForcedSway, ForcingHarmonicAndFreeModeAgainstLinearTheory)
 {
-  constexpr double L = test_support::reference_length, d = test_support::reference_depth,
-                   B = test_support::reference_breadth;
-  const double     g = seiche::physical_constants::gravity;
-  const double     A = 0.005, T = 1.5, t0 = 0.5, dx = 0.008;
-  const double     w = 2. * M_PI / T;
-  const auto record =
-    test_support::forced_sway_record(test_support::reference_tank_fluid(dx), A, T, t0, 4.5);
-  const std::vector<double> &t = record.s, &fx = record.fx;
-  const double w1 = linear_sloshing_frequency(1, L, d, g);
-  const double w3 = linear_sloshing_frequency(3, L, d, g);
-  OscillationFitOptions options;
-  options.frequency_ratios  = {w3 / w1};
-  options.fixed_frequencies = {w};
-  options.decay             = true;
-  const OscillationFit fit  = fit_oscillation(t, fx, 0.8 * w1, 1.25 * w1, options);
+  const ForcedSwayResult r = forced_sway(test_support::reference_tank_fluid(0.008), "DBC");
+  EXPECT_NEAR(r.harmonic, r.detuned, 0.05 * r.detuned);
+  EXPECT_NEAR(r.harmonic, r.linear, 0.12 * r.linear);
+  EXPECT_NEAR(r.omega, r.omega_linear, 0.07 * r.omega_linear);
+}
 
-  const double m         = 1000. * L * B * d;
-  const double bracket   = sway_force_amplification(L, d, w, g);
-  const double reference = bracket * m * A * w * w;
-  std::cout << "forced sway T = " << T << " s: forcing harmonic " << fit.fixed_amplitudes[0]
-            << " N (linear theory " << reference << " N, "
-            << 100. * (fit.fixed_amplitudes[0] / reference - 1.) << " %); free mode 1 "
-            << fit.omega << " rad/s, amplitude " << fit.amplitude << " N (linear " << w1
-            << " rad/s, " << 100. * (fit.omega / w1 - 1.) << " %), damping ratio "
-            << fit.decay_rate / fit.omega << "\n";
-  // The same modal sum with the fitted ω1 in place of the linear one (mode 1's term, sloshing
-  // mass m1/m = 8 tanh(k1 d)/(π² k1 d)).
-  const double k1 = M_PI / L, m1 = 8. * std::tanh(k1 * d) / (M_PI * M_PI * k1 * d);
-  const double detuned =
-    (bracket + m1 * w * w * (1. / (fit.omega * fit.omega - w * w) - 1. / (w1 * w1 - w * w))) * m *
-    A * w * w;
-  std::cout << "  modal sum with the fitted first mode: " << detuned << " N ("
-            << 100. * (fit.fixed_amplitudes[0] / detuned - 1.) << " %)\n";
-  EXPECT_NEAR(fit.fixed_amplitudes[0], detuned, 0.05 * detuned);
-  EXPECT_NEAR(fit.fixed_amplitudes[0], reference, 0.12 * reference);
-  EXPECT_NEAR(fit.omega, w1, 0.07 * w1);
+TEST(ForcedSway, ModifiedWallsMeetLinearTheory)
+{
+  FluidParameters prm              = test_support::reference_tank_fluid(0.008);
+  prm.wall_boundary                = WallBoundary::mdbc;
+  prm.smoothing_length_coefficient = 1.2;
+  prm.alpha                        = 0.;
+  const ForcedSwayResult r         = forced_sway(prm, "mDBC, h/dx 1.70, alpha 0");
+  EXPECT_NEAR(r.harmonic, r.linear, 0.05 * r.linear);
+  EXPECT_NEAR(r.omega, r.omega_linear, 0.015 * r.omega_linear);
 }

@@ -6,7 +6,9 @@
 //    any affordable Δx (10 mm, a0 = 12 mm: −5.4 %; 24 mm: −4.1 %; 40 mm: −2.6 %; at 7 mm,
 //    12 mm: −5.1 %, 24 mm: −3.6 %, 40 mm: −1.6 %; benchmarks/sph/README.md): an error of the
 //    discretisation that falls with a0/Δx; c0, the density diffusion and a linear-theory
-//    initial pressure do not move it, and no DBC gap forms (the fluid keeps the tank's length);
+//    initial pressure do not move it; about half of it is the DBC walls';
+//  - the same with the mDBC walls, h/Δx = 1.70 and no artificial viscosity, at Δx = 10 mm: the
+//    period within 1 % of T1;
 //  - prescribed small sway (A = 10 mm, T = 3 s, C² ramp over one period after 1 s at rest):
 //    the first harmonic of the horizontal fluid force within 5 % of 1.082 m A ω²
 //    (Faltinsen and Timokha 2009).
@@ -19,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <string>
 
 #include "forced_sway_setup.h"
 #include "tank_setup.h"
@@ -31,40 +34,57 @@ namespace
 
   using test_support::reference_tank;
   const auto reference_fluid = test_support::reference_tank_fluid;
+
+  /// The mode-1 period of the water released from the linear mode-1 tilt of amplitude a0 at
+  /// Δx = prm.particle_spacing: the best-fitting sinusoid with a linear trend (the surface
+  /// still settles at first) to the elevation 0.05 m from the +x wall over `duration`.
+  double free_period(const FluidParameters &prm, const double a0, const double duration,
+                     const std::string &series_file)
+  {
+    const double k1  = pi / L;
+    auto         sph = test_support::make_tank_simulation<2>(
+      prm, reference_tank(), [&](const Eigen::Vector2d &p) {
+        return p[1] < d + a0 * std::cos(k1 * (p[0] + 0.5 * L));
+      });
+    sph->initialize(0.);
+    const ElevationProbe<2> probe(Eigen::Vector2d(0.5 * L - 0.05, 0.), H);
+    std::vector<double>     t, eta;
+    for (int k = 0; 0.01 * k <= duration + 1e-9; ++k)
+      {
+        const double time = 0.01 * k;
+        sph->advance_to(time);
+        t.push_back(time);
+        eta.push_back(probe.measure(*sph));
+      }
+    std::ofstream series(series_file);
+    series << "time_s,eta_m\n";
+    for (std::size_t i = 0; i < t.size(); ++i)
+      series << t[i] << "," << eta[i] << "\n";
+    return fit_oscillation(t, eta, 0.8 * 2. * pi / 1.119, 1.25 * 2. * pi / 1.119).period;
+  }
 } // namespace
 
 TEST(Sloshing, FreePeriodOfModeOne)
 {
-  const double dx = 0.007, a0 = 0.04;
-  const double k1 = pi / L;
-  auto sph = test_support::make_tank_simulation<2>(
-    reference_fluid(dx), reference_tank(), [&](const Eigen::Vector2d &p) {
-      return p[1] < d + a0 * std::cos(k1 * (p[0] + 0.5 * L));
-    });
-  sph->initialize(0.);
-  const ElevationProbe<2> probe(Eigen::Vector2d(0.5 * L - 0.05, 0.), H);
-  std::vector<double> t, eta;
-  for (int k = 0; k <= 350; ++k)
-    {
-      const double time = 0.01 * k;
-      sph->advance_to(time);
-      t.push_back(time);
-      eta.push_back(probe.measure(*sph));
-    }
-  // Period of the best-fitting sinusoid with a linear trend (the surface still settles into
-  // the DBC gap at first).
-  const double period =
-    fit_oscillation(t, eta, 0.8 * 2. * pi / 1.119, 1.25 * 2. * pi / 1.119).period;
-  {
-    std::ofstream series("sloshing_free_elevation.csv");
-    series << "time_s,eta_m\n";
-    for (std::size_t i = 0; i < t.size(); ++i)
-      series << t[i] << "," << eta[i] << "\n";
-  }
+  const double period = free_period(reference_fluid(0.007), 0.04, 3.5, "sloshing_free_elevation.csv");
   const double T1     = 2. * pi / linear_sloshing_frequency(1, L, d);
   std::cout << "free sloshing period " << period << " s, linear theory " << T1 << " s\n";
   EXPECT_NEAR(T1, 1.1190, 1e-3);
   EXPECT_NEAR(period, T1, 0.03 * T1);
+}
+
+// With the mDBC walls, h/Δx = 1.70 and no artificial viscosity the walls' part of the short
+// period goes: within 1 % of T1 at a0/Δx ≥ 2 (here 4, over 6 s, 5.4 periods).
+TEST(Sloshing, FreePeriodOfModeOneWithModifiedWalls)
+{
+  FluidParameters prm              = reference_fluid(0.01);
+  prm.wall_boundary                = WallBoundary::mdbc;
+  prm.smoothing_length_coefficient = 1.2;
+  prm.alpha                        = 0.;
+  const double period = free_period(prm, 0.04, 6., "sloshing_free_elevation_mdbc.csv");
+  const double T1     = 2. * pi / linear_sloshing_frequency(1, L, d);
+  std::cout << "free sloshing period, mDBC walls " << period << " s, linear theory " << T1 << " s\n";
+  EXPECT_NEAR(period, T1, 0.01 * T1);
 }
 
 TEST(Sloshing, SmallForcedSwayForceAmplitude)

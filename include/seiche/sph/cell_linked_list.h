@@ -128,6 +128,41 @@ namespace seiche::sph
         }
     }
 
+    /// Call f(begin, end) for each contiguous index range of the cells that overlap the box
+    /// [x − radius, x + radius] (clamped to the grid): for a search radius well below the
+    /// cell size, about (1 + 2 radius / cell size)^dim cells instead of the 3^dim block.
+    template <class F>
+    void for_each_range_near(const double *x, const double radius, F &&f) const
+    {
+      std::array<int, dim> lo, hi;
+      for (int d = 0; d < dim; ++d)
+        {
+          const int last = int(n_cells[d]) - 1;
+          const int a    = int(std::floor((x[d] - radius - lower[d]) * inverse_cell_size));
+          const int b    = int(std::floor((x[d] + radius - lower[d]) * inverse_cell_size));
+          lo[d]          = a < 0 ? 0 : (a > last ? last : a);
+          hi[d]          = b < 0 ? 0 : (b > last ? last : b);
+        }
+      if constexpr (dim == 2)
+        {
+          for (int z = lo[1]; z <= hi[1]; ++z)
+            {
+              const std::uint32_t row = std::uint32_t(z) * n_cells[0];
+              f(cell_start[row + lo[0]], cell_start[row + hi[0] + 1]);
+            }
+        }
+      else
+        {
+          for (int z = lo[2]; z <= hi[2]; ++z)
+            for (int y = lo[1]; y <= hi[1]; ++y)
+              {
+                const std::uint32_t row =
+                  (std::uint32_t(z) * n_cells[1] + std::uint32_t(y)) * n_cells[0];
+                f(cell_start[row + lo[0]], cell_start[row + hi[0] + 1]);
+              }
+        }
+    }
+
     std::size_t n_total_cells() const { return cell_start.size() - 1; }
 
     /// The cells that hold particles, in increasing order (most of a domain box is empty).

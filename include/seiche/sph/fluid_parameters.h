@@ -25,9 +25,11 @@ namespace seiche::sph
     /// Dynamic boundary conditions (Crespo et al. 2007): the continuity equation, as fluid,
     /// clamped at ρ0; the fluid keeps a gap of about 1.5h from the wall.
     dbc,
-    /// Modified DBC (English et al. 2022): each wall particle takes the density extrapolated
-    /// from its ghost node inside the fluid, interpolated there with the first-order
-    /// kernel-corrected SPH sum over the fluid; the gap closes to about Δx/2.
+    /// Modified DBC (English et al. 2022): each wall particle takes the pressure of its ghost
+    /// node inside the fluid (first-order kernel-corrected SPH sum over the fluid), continued
+    /// into the wall by the body force; the gap closes to about Δx/2. Fluid particles that
+    /// approach the first wall layer closer than the fluid's spacing have their approach
+    /// reflected (penetration control).
     mdbc
   };
 

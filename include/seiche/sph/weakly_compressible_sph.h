@@ -188,19 +188,28 @@ namespace seiche::sph
     template <class Kernel>
     void pair_loop_with(const Kernel &kernel, const Eigen::Vector3d &tank_acc);
     /// mDBC (FluidParameters::WallBoundary::mdbc; nothing with DBC): the densities of the
-    /// wall particles of the given arrays, from their ghost nodes at the bodies' `states`,
+    /// wall particles of the given arrays, from their ghost nodes at the bodies' `states`
+    /// and `accelerations`,
     /// interpolated over the fluid particles of the same arrays (the cells must be those of
     /// these arrays). In a region; ends with a barrier (under mDBC).
     void mdbc_wall_densities(const std::array<std::vector<double>, dim> &x, std::vector<double> &r,
                              const std::vector<float> &mass, const std::vector<std::int32_t> &body,
-                             const std::vector<std::int32_t>   &slot,
-                             const std::vector<RigidBodyState> &states);
+                             const std::vector<std::int32_t>    &slot,
+                             const std::vector<RigidBodyState>  &states,
+                             const std::vector<Eigen::Vector3d> &accelerations);
     template <class Kernel>
     void mdbc_wall_densities_with(const Kernel &kernel, const std::array<std::vector<double>, dim> &x,
                                   std::vector<double> &r, const std::vector<float> &mass,
-                                  const std::vector<std::int32_t>   &body,
-                                  const std::vector<std::int32_t>   &slot,
-                                  const std::vector<RigidBodyState> &states);
+                                  const std::vector<std::int32_t>    &body,
+                                  const std::vector<std::int32_t>    &slot,
+                                  const std::vector<RigidBodyState>  &states,
+                                  const std::vector<Eigen::Vector3d> &accelerations);
+    /// The bodies' accelerations at `time` (m/s², world).
+    std::vector<Eigen::Vector3d> body_accelerations(double time) const;
+    /// mDBC's penetration control: per fluid particle approaching a first wall layer, the
+    /// wall normal and the outward normal speed its corrector keeps at least (in a region,
+    /// ends with a barrier).
+    void approach_limits(const std::vector<RigidBodyState> &states);
     /// Particle shifting (FluidParameters::particle_shifting): each fluid particle's
     /// displacement for a step dt into `shift`, from the mirrors, in a region (ends with a
     /// barrier).
@@ -246,6 +255,12 @@ namespace seiche::sph
     std::array<std::vector<PairReal>, dim> fpos, fvel, acc;
     std::vector<PairReal> frho, finv_rho, fpress, fsound, ffluid, fmass, drho, visc_rate;
 
+    // Per fluid particle, the penetration control of the current step (mDBC only): the mean
+    // normal of the first-layer walls it approaches, the least outward normal speed, a flag.
+    std::array<std::vector<double>, dim> approach_normal;
+    std::vector<double>                  approach_speed;
+    std::vector<char>                    approaching;
+
     // Per particle, the shifting displacement of the current step (fluid; with shifting only).
     std::array<std::vector<double>, dim> shift;
 
@@ -282,6 +297,8 @@ namespace seiche::sph
 
     /// The bodies' states at the latest placement of their wall particles.
     std::vector<RigidBodyState> placed_states;
+    /// The bodies' accelerations at that time.
+    std::vector<Eigen::Vector3d> placed_accelerations;
 
     /// Acceleration of body 0, the tank, at the time of the latest place_walls (m/s², world).
     Eigen::Vector3d tank_acceleration = Eigen::Vector3d::Zero();

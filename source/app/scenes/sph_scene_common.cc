@@ -57,8 +57,11 @@ namespace seiche::app::sph_scene
     prm.declare_entry("Wall boundary", "DBC", Selection("DBC|mDBC"),
                       "Density of the wall particles: DBC (Crespo et al. 2007, the continuity "
                       "equation; the fluid keeps a gap of about 1.5 h from the walls) or mDBC "
-                      "(English et al. 2022: extrapolated from a ghost node mirrored into the "
-                      "fluid, first-order kernel-corrected; the gap closes to about dx/2).");
+                      "(English et al. 2022: the pressure of a ghost node mirrored into the "
+                      "fluid, first-order kernel-corrected, continued into the wall by the body "
+                      "force, with the fluid's approach to the wall reflected; the gap closes to "
+                      "about dx/2). The accurate choice: mDBC with Smoothing length coefficient "
+                      "1.2 and Artificial viscosity 0 (free-sloshing period within 1 %).");
     prm.declare_entry("Delta", "0.1", Double(), "delta of the density diffusion term.");
     prm.declare_entry("Artificial viscosity", "0.01", Double(), "Monaghan's alpha.");
     prm.declare_entry("CFL", "0.2", Double(),
