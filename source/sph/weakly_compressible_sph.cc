@@ -468,9 +468,11 @@ namespace seiche::sph
   // of a resonant sway that gradient is noise, and the walls let the fluid through
   // (benchmarks/sph/README.md, "mDBC through the impacts"). Where the fluid around g is sparse
   // (Σ_j V_j W_gj < 0.1) or the system is ill-conditioned, ρ_g is the Shepard value
-  // Σ m_j W / Σ V_j W (not below ρ0 where sparse, so that a splash cannot pull on a wall);
-  // a ghost that sees no fluid gives ρ_g = ρ0. The wall's velocity stays the body's
-  // (no-slip through the viscosity, as DBC).
+  // Σ m_j W / Σ V_j W (not below ρ0 where sparse); a ghost that sees no fluid gives
+  // ρ_g = ρ0. The body-force term still makes p_w slightly negative on a dry roof (about
+  // −ρ0 g Δx on the first layer), as in DualSPHysics. a_b is the acceleration of the body's
+  // origin: the rotational terms are left out over the few Δx of x_w − x_g. The wall's
+  // velocity stays the body's (no-slip through the viscosity, as DBC).
   namespace
   {
     /// |det| below this falls back to the Shepard value; the matrix is dimensionless (its
@@ -590,6 +592,9 @@ namespace seiche::sph
   // at least the reflected normal velocity v_w·n̂ − (u_i − v_w)·n̂, averaged over those walls,
   // along their mean normal. The pressure alone cannot stop such a particle within a step in
   // a roof impact: without this the resonant sway loses particles through the roof. The
+  // velocity change is not passed to the walls' wrench (the bodies' forces come from the
+  // wall particles' pressure and viscous terms only). The 1.75 Δx takes the first layer's
+  // ghost offsets, Δx on faces and up to √3 Δx at corners. The
   // search covers only the cells within 1.5 Δx of the particle (its motion since the sort
   // is far below the margin), a few cells instead of the 3^dim block.
   template <int dim>

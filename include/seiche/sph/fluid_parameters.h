@@ -27,9 +27,9 @@ namespace seiche::sph
     dbc,
     /// Modified DBC (English et al. 2022): each wall particle takes the pressure of its ghost
     /// node inside the fluid (first-order kernel-corrected SPH sum over the fluid), continued
-    /// into the wall by the body force; the gap closes to about Δx/2. Fluid particles that
-    /// approach the first wall layer closer than the fluid's spacing have their approach
-    /// reflected (penetration control).
+    /// into the wall by the body force; the gap closes to about Δx/2. A fluid particle that
+    /// approaches a first-layer wall particle within 0.75 Δx (it rests at Δx) has its
+    /// approach reflected (penetration control).
     mdbc
   };
 

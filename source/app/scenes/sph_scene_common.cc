@@ -60,8 +60,9 @@ namespace seiche::app::sph_scene
                       "(English et al. 2022: the pressure of a ghost node mirrored into the "
                       "fluid, first-order kernel-corrected, continued into the wall by the body "
                       "force, with the fluid's approach to the wall reflected; the gap closes to "
-                      "about dx/2). The accurate choice: mDBC with Smoothing length coefficient "
-                      "1.2 and Artificial viscosity 0 (free-sloshing period within 1 %).");
+                      "about dx/2). The accurate choice in 2-D: mDBC with Smoothing length "
+                      "coefficient 1.2 and Artificial viscosity 0 (free-sloshing period within "
+                      "1 %).");
     prm.declare_entry("Delta", "0.1", Double(), "delta of the density diffusion term.");
     prm.declare_entry("Artificial viscosity", "0.01", Double(), "Monaghan's alpha.");
     prm.declare_entry("CFL", "0.2", Double(),
