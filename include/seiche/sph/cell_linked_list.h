@@ -95,37 +95,16 @@ namespace seiche::sph
     template <class F>
     void for_each_neighbour_range(const std::uint32_t cell, F &&f) const
     {
-      std::array<int, dim> c;
+      std::array<int, dim> lo, hi;
       std::uint32_t        rest = cell;
       for (int d = 0; d < dim; ++d)
         {
-          c[d] = int(rest % n_cells[d]);
+          const int c = int(rest % n_cells[d]), k = int(reach), last = int(n_cells[d]) - 1;
           rest /= n_cells[d];
+          lo[d] = c - k > 0 ? c - k : 0;
+          hi[d] = c + k < last ? c + k : last;
         }
-      const int k   = int(reach);
-      const int xlo = c[0] - k > 0 ? c[0] - k : 0;
-      const int xhi = c[0] + k < int(n_cells[0]) - 1 ? c[0] + k : int(n_cells[0]) - 1;
-      if constexpr (dim == 2)
-        {
-          for (int z = c[1] - k; z <= c[1] + k; ++z)
-            if (z >= 0 && z < int(n_cells[1]))
-              {
-                const std::uint32_t row = std::uint32_t(z) * n_cells[0];
-                f(cell_start[row + xlo], cell_start[row + xhi + 1]);
-              }
-        }
-      else
-        {
-          for (int z = c[2] - k; z <= c[2] + k; ++z)
-            if (z >= 0 && z < int(n_cells[2]))
-              for (int y = c[1] - k; y <= c[1] + k; ++y)
-                if (y >= 0 && y < int(n_cells[1]))
-                  {
-                    const std::uint32_t row =
-                      (std::uint32_t(z) * n_cells[1] + std::uint32_t(y)) * n_cells[0];
-                    f(cell_start[row + xlo], cell_start[row + xhi + 1]);
-                  }
-        }
+      for_each_block_range(lo, hi, f);
     }
 
     /// Call f(begin, end) for each contiguous index range of the cells that overlap the box
@@ -143,6 +122,26 @@ namespace seiche::sph
           lo[d]          = a < 0 ? 0 : (a > last ? last : a);
           hi[d]          = b < 0 ? 0 : (b > last ? last : b);
         }
+      for_each_block_range(lo, hi, f);
+    }
+
+    std::size_t n_total_cells() const { return cell_start.size() - 1; }
+
+    /// The cells that hold particles, in increasing order (most of a domain box is empty).
+    std::size_t   n_occupied_cells() const { return n_occupied; }
+    std::uint32_t occupied_cell(const std::size_t k) const { return occupied[k]; }
+
+    /// First and one-past-last sorted index of the particles in a cell.
+    std::uint32_t cell_begin(const std::uint32_t cell) const { return cell_start[cell]; }
+    std::uint32_t cell_end(const std::uint32_t cell) const { return cell_start[cell + 1]; }
+
+  private:
+    /// f(begin, end) for each row of the block of cells [lo, hi] (inclusive, inside the
+    /// grid): a row's cells are contiguous in the sorted order.
+    template <class F>
+    void for_each_block_range(const std::array<int, dim> &lo, const std::array<int, dim> &hi,
+                              F &f) const
+    {
       if constexpr (dim == 2)
         {
           for (int z = lo[1]; z <= hi[1]; ++z)
@@ -163,17 +162,6 @@ namespace seiche::sph
         }
     }
 
-    std::size_t n_total_cells() const { return cell_start.size() - 1; }
-
-    /// The cells that hold particles, in increasing order (most of a domain box is empty).
-    std::size_t   n_occupied_cells() const { return n_occupied; }
-    std::uint32_t occupied_cell(const std::size_t k) const { return occupied[k]; }
-
-    /// First and one-past-last sorted index of the particles in a cell.
-    std::uint32_t cell_begin(const std::uint32_t cell) const { return cell_start[cell]; }
-    std::uint32_t cell_end(const std::uint32_t cell) const { return cell_start[cell + 1]; }
-
-  private:
     std::array<double, dim>        lower{};
     std::array<std::uint32_t, dim> n_cells{};
     double                         inverse_cell_size = 0;
