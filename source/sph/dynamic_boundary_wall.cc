@@ -34,9 +34,13 @@ namespace seiche::sph
   void DynamicBoundaryWall<dim>::set_state(const double t, const RigidBodyState &state)
   {
     if (!prescribed && t > set_time)
-      set_acceleration = (state.velocity - set_state_value.velocity) / (t - set_time);
+      {
+        set_acceleration.linear = (state.velocity - set_state_value.velocity) / (t - set_time);
+        set_acceleration.angular =
+          (state.angular_velocity - set_state_value.angular_velocity) / (t - set_time);
+      }
     else if (prescribed || t < set_time)
-      set_acceleration.setZero();
+      set_acceleration = RigidBodyAcceleration();
     prescribed      = nullptr;
     set_time        = t;
     set_state_value = state;
@@ -49,14 +53,18 @@ namespace seiche::sph
   }
 
   template <int dim>
-  Eigen::Vector3d DynamicBoundaryWall<dim>::acceleration_at(const double t) const
+  RigidBodyAcceleration DynamicBoundaryWall<dim>::acceleration_at(const double t) const
   {
     if (!prescribed)
       return set_acceleration;
-    // Central difference: its error, δ² v'''/6, is far below the term's other errors for any
-    // motion slower than δ; its round-off, ε |v| / δ, is ~1e-11 |v| per second.
-    constexpr double delta = 1e-5;
-    return (prescribed(t + delta).velocity - prescribed(t - delta).velocity) / (2. * delta);
+    // Central differences: their error, δ² v'''/6, is far below the terms' other errors for
+    // any motion slower than δ; their round-off, ε |v| / δ, is ~1e-11 |v| per second.
+    constexpr double      delta = 1e-5;
+    const RigidBodyState  after = prescribed(t + delta), before = prescribed(t - delta);
+    RigidBodyAcceleration a;
+    a.linear  = (after.velocity - before.velocity) / (2. * delta);
+    a.angular = (after.angular_velocity - before.angular_velocity) / (2. * delta);
+    return a;
   }
 
   template <int dim>

@@ -330,6 +330,7 @@ namespace seiche::sph
       {
         approach_speed.resize(n);
         approaching.resize(n);
+        approach_body.resize(n);
       }
     rho0.resize(n);
     m0.resize(n);
@@ -435,9 +436,9 @@ namespace seiche::sph
   void WeaklyCompressibleSPH<dim>::place_walls(const double time)
   {
     const std::vector<RigidBodyState> states = body_states(time);
-    tank_acceleration                        = tank_acceleration_at(time);
     placed_states                            = states;
     placed_accelerations                     = body_accelerations(time);
+    tank_acceleration                        = tank_acceleration_of(placed_accelerations);
     const std::size_t n                      = rho.size();
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
@@ -446,10 +447,11 @@ namespace seiche::sph
   }
 
   template <int dim>
-  Eigen::Vector3d WeaklyCompressibleSPH<dim>::tank_acceleration_at(const double time) const
+  Eigen::Vector3d WeaklyCompressibleSPH<dim>::tank_acceleration_of(
+    const std::vector<RigidBodyAcceleration> &accelerations)
   {
     // The fluid's frame for the hydrostatic part of the density diffusion: the tank.
-    return bodies.empty() ? Eigen::Vector3d::Zero() : bodies[0].acceleration_at(time);
+    return accelerations.empty() ? Eigen::Vector3d::Zero() : accelerations[0].linear;
   }
 
   // ---- Modified dynamic boundary conditions (mDBC; English et al. 2022, §2.2) ----
@@ -463,16 +465,16 @@ namespace seiche::sph
   // at g continued into the wall by the momentum balance of the fluid at rest in its body's
   // frame, and the density of that pressure by the Tait equation:
   //   p_w = p(ρ_g) + ρ0 (g − a_b)·(x_w − x_g),        ρ_w = p⁻¹(p_w),
-  // with a_b the acceleration of the wall's body (the pressure cloning of DualSPHysics 5.4's
-  // mDBC). English et al. continue ρ_g with the fitted gradient ∇ρ_g instead; in the impacts
+  // with a_b the acceleration of the wall's body at the segment's midpoint (the pressure
+  // cloning of DualSPHysics 5.4's mDBC, with the body's rotation: a_b = a_o + α × r +
+  // ω × (ω × r) is linear along the segment, so the midpoint rule integrates it exactly). English et al. continue ρ_g with the fitted gradient ∇ρ_g instead; in the impacts
   // of a resonant sway that gradient is noise, and the walls let the fluid through
   // (benchmarks/sph/README.md, "mDBC through the impacts"). Where the fluid around g is sparse
   // (Σ_j V_j W_gj < 0.1) or the system is ill-conditioned, ρ_g is the Shepard value
   // Σ m_j W / Σ V_j W (not below ρ0 where sparse); a ghost that sees no fluid gives
   // ρ_g = ρ0. The body-force term still makes p_w slightly negative on a dry roof (about
-  // −ρ0 g Δx on the first layer), as in DualSPHysics. a_b is the acceleration of the body's
-  // origin: the rotational terms are left out over the few Δx of x_w − x_g. The wall's
-  // velocity stays the body's (no-slip through the viscosity, as DBC).
+  // −ρ0 g Δx on the first layer), as in DualSPHysics. The wall's velocity stays the body's
+  // (no-slip through the viscosity, as DBC).
   namespace
   {
     /// |det| below this falls back to the Shepard value; the matrix is dimensionless (its
@@ -488,7 +490,7 @@ namespace seiche::sph
     const std::array<std::vector<double>, dim> &x, std::vector<double> &r,
     const std::vector<float> &mass, const std::vector<std::int32_t> &body,
     const std::vector<std::int32_t> &slot, const std::vector<RigidBodyState> &states,
-    const std::vector<Eigen::Vector3d> &accelerations)
+    const std::vector<RigidBodyAcceleration> &accelerations)
   {
     if (prm.wall_boundary != WallBoundary::mdbc)
       return;
@@ -500,9 +502,10 @@ namespace seiche::sph
   }
 
   template <int dim>
-  std::vector<Eigen::Vector3d> WeaklyCompressibleSPH<dim>::body_accelerations(const double time) const
+  std::vector<RigidBodyAcceleration> WeaklyCompressibleSPH<dim>::body_accelerations(
+    const double time) const
   {
-    std::vector<Eigen::Vector3d> a;
+    std::vector<RigidBodyAcceleration> a;
     for (const auto &b : bodies)
       a.push_back(b.acceleration_at(time));
     return a;
@@ -518,7 +521,7 @@ namespace seiche::sph
     const Kernel &kernel, const std::array<std::vector<double>, dim> &x, std::vector<double> &r,
     const std::vector<float> &mass, const std::vector<std::int32_t> &body,
     const std::vector<std::int32_t> &slot, const std::vector<RigidBodyState> &states,
-    const std::vector<Eigen::Vector3d> &accelerations)
+    const std::vector<RigidBodyAcceleration> &accelerations)
   {
     using Matrix = Eigen::Matrix<double, dim + 1, dim + 1>;
     using Vector = Eigen::Matrix<double, dim + 1, 1>;
@@ -576,8 +579,12 @@ namespace seiche::sph
           continue;
         const Point g = DynamicBoundaryWall<dim>::world_point(
           states[body[i]], bodies[body[i]].ghost_nodes()[slot[i]]);
-        const Point body_force = from_3d<dim>(Eigen::Vector3d(prm.gravity - accelerations[body[i]]));
-        double      p_w        = eos.pressure(r[i]);
+        Point x_w;
+        for (int k = 0; k < dim; ++k)
+          x_w[k] = x[k][i];
+        const Point body_force = from_3d<dim>(Eigen::Vector3d(
+          prm.gravity - accelerations[body[i]].at(states[body[i]], to_3d<dim>(0.5 * (x_w + g)))));
+        double p_w = eos.pressure(r[i]);
         for (int k = 0; k < dim; ++k)
           p_w += rho_ref * body_force[k] * (x[k][i] - g[k]);
         r[i] = eos.density(std::max(p_w, -0.999 * eos.b));
@@ -592,8 +599,9 @@ namespace seiche::sph
   // at least the reflected normal velocity v_w·n̂ − (u_i − v_w)·n̂, averaged over those walls,
   // along their mean normal. The pressure alone cannot stop such a particle within a step in
   // a roof impact: without this the resonant sway loses particles through the roof. The
-  // velocity change is not passed to the walls' wrench (the bodies' forces come from the
-  // wall particles' pressure and viscous terms only). The 1.75 Δx takes the first layer's
+  // velocity change m_i Δu_i is an impulse of the wall on the particle: its reaction,
+  // −m_i Δu_i / Δt, joins the step's wrench of the body of the nearest of those walls, so
+  // that the fluid and the bodies exchange momentum exactly. The 1.75 Δx takes the first layer's
   // ghost offsets, Δx on faces and up to √3 Δx at corners. The
   // search covers only the cells within 1.5 Δx of the particle (its motion since the sort
   // is far below the margin), a few cells instead of the 3^dim block.
@@ -614,9 +622,10 @@ namespace seiche::sph
             xi[k] = pos[k][i];
             ui[k] = vel[k][i];
           }
-        Point        normal_sum = Point::Zero();
-        double       speed_sum  = 0;
-        unsigned int count      = 0;
+        Point         normal_sum = Point::Zero();
+        double        speed_sum  = 0, nearest2 = 0;
+        unsigned int  count      = 0;
+        std::int32_t  body       = -1;
         cells.for_each_range_near(
           xi.data(), 1.5 * dx, [&](const std::uint32_t first, const std::uint32_t last) {
             for (std::uint32_t j = first; j < last; ++j)
@@ -645,6 +654,11 @@ namespace seiche::sph
                 normal_sum += n_hat;
                 speed_sum += vj.dot(n_hat) - un;
                 ++count;
+                if (body < 0 || d.squaredNorm() < nearest2)
+                  {
+                    body     = body_of[j];
+                    nearest2 = d.squaredNorm();
+                  }
               }
           });
         const double norm = normal_sum.norm();
@@ -654,6 +668,7 @@ namespace seiche::sph
             for (int k = 0; k < dim; ++k)
               approach_normal[k][i] = normal_sum[k] / norm;
             approach_speed[i] = speed_sum / count;
+            approach_body[i]  = body;
           }
       }
   }
@@ -1056,6 +1071,24 @@ namespace seiche::sph
   }
 
   template <int dim>
+  void WeaklyCompressibleSPH<dim>::add_penetration_reaction(const std::size_t k, const std::size_t i,
+                                                            const double dvn, const double dt,
+                                                            const std::vector<RigidBodyState> &states)
+  {
+    const double breadth = dim == 2 ? prm.breadth : 1.;
+    Point        f, x;
+    for (int d = 0; d < dim; ++d)
+      {
+        f[d] = -double(m[i]) * breadth * dvn / dt * approach_normal[d][i];
+        x[d] = pos[d][i];
+      }
+    const Eigen::Vector3d f3 = to_3d<dim>(f);
+    Wrench               &w  = wrench_partials[k * bodies.size() + approach_body[i]];
+    w.force += f3;
+    w.moment += (to_3d<dim>(x) - states[approach_body[i]].position).cross(f3);
+  }
+
+  template <int dim>
   void WeaklyCompressibleSPH<dim>::record_wrenches(const double dt)
   {
     const std::size_t   n_chunks = (rho.size() + chunk_size - 1) / chunk_size;
@@ -1108,10 +1141,11 @@ namespace seiche::sph
         moved_end[b]  = !same_state(end[b], half[b]);
       }
     placed_states = end;
-    const std::vector<Eigen::Vector3d> body_acc_half = body_accelerations(t_half),
-                                       body_acc_end  = body_accelerations(t_end);
-    placed_accelerations                             = body_acc_end;
-    const Eigen::Vector3d acc_half = tank_acceleration_at(t_half), acc_end = tank_acceleration_at(t_end);
+    const std::vector<RigidBodyAcceleration> body_acc_half = body_accelerations(t_half),
+                                             body_acc_end  = body_accelerations(t_end);
+    placed_accelerations                                   = body_acc_end;
+    const Eigen::Vector3d acc_half = tank_acceleration_of(body_acc_half),
+                          acc_end  = tank_acceleration_of(body_acc_end);
     const unsigned int    max_team = team_size();
     const unsigned int team = adaptive_threads && max_team > 1 ? tuner.next(max_team) : max_team;
     const auto         start = std::chrono::steady_clock::now();
@@ -1186,8 +1220,12 @@ namespace seiche::sph
                       for (int d = 0; d < dim; ++d)
                         vn += vel[d][i] * approach_normal[d][i];
                       if (vn < approach_speed[i])
-                        for (int d = 0; d < dim; ++d)
-                          vel[d][i] += (approach_speed[i] - vn) * approach_normal[d][i];
+                        {
+                          const double dvn = approach_speed[i] - vn;
+                          for (int d = 0; d < dim; ++d)
+                            vel[d][i] += dvn * approach_normal[d][i];
+                          add_penetration_reaction(k, i, dvn, dt, half);
+                        }
                     }
                   for (int d = 0; d < dim; ++d)
                     {

@@ -38,13 +38,14 @@ namespace
   constexpr std::array<double, 3> x_probe{-0.075, 0., 0.075};
   constexpr double                z_probe = 0.02;
 
-  TankAverages run_tank(const double a)
+  TankAverages run_tank(const double a, const WallBoundary wall = WallBoundary::dbc)
   {
     const double    end_time = 0.6, average_from = 0.3;
     FluidParameters prm;
     prm.particle_spacing  = dx;
     prm.speed_of_sound    = 10. * std::sqrt(g * tilted_surface(-0.5 * length, depth, 0.3 * g));
     prm.density_diffusion = DensityDiffusion::fourtakas;
+    prm.wall_boundary     = wall;
     RectangularTank tank;
     tank.length = length;
     tank.height = 0.2;
@@ -114,6 +115,27 @@ TEST(AcceleratedTank, TiltedHydrostaticState)
   EXPECT_EQ(rest.excluded, std::size_t{0});
 }
 
+// The same with mDBC walls, whose pressure is the ghost node's continued into the wall by the
+// apparent gravity g − a (weakly_compressible_sph.cc): they must keep the tilted state with the
+// same bounds. The test does not single out that term: without it the pressures read at the
+// side walls' interface move by 0.1–0.9 % at a = 0.3 g (Δx = 5 mm).
+TEST(AcceleratedTank, TiltedHydrostaticStateWithModifiedWalls)
+{
+  const double       a   = 0.3 * g;
+  const TankAverages acc = run_tank(a, WallBoundary::mdbc), rest = run_tank(0., WallBoundary::mdbc);
+  const double tan_theta = (acc.surface[0] - acc.surface[2]) / (x_probe[2] - x_probe[0]);
+  EXPECT_NEAR(tan_theta, a / g, 0.03 * a / g);
+  for (int k = 0; k < 3; ++k)
+    {
+      const double expected = hydrostatic_pressure(acc, k, a);
+      EXPECT_NEAR(acc.pressure[k], expected, 0.025 * expected) << "x = " << x_probe[k];
+      const double rest_ratio = rest.pressure[k] / hydrostatic_pressure(rest, k, 0.);
+      EXPECT_NEAR(acc.pressure[k] / expected, rest_ratio, 0.01) << "x = " << x_probe[k];
+    }
+  EXPECT_EQ(acc.excluded, std::size_t{0});
+  EXPECT_EQ(rest.excluded, std::size_t{0});
+}
+
 // The tank's acceleration the correction uses: exact for a prescribed constant acceleration
 // (central difference of the velocity), Δv/Δt between two states set by a caller.
 TEST(AcceleratedTank, BodyAcceleration)
@@ -126,16 +148,52 @@ TEST(AcceleratedTank, BodyAcceleration)
     s.velocity = Eigen::Vector3d(a * t, 0., 0.);
     return s;
   });
-  EXPECT_NEAR(wall.acceleration_at(0.4).x(), a, 1e-6 * a);
-  EXPECT_NEAR(wall.acceleration_at(0.4).z(), 0., 1e-9);
+  EXPECT_NEAR(wall.acceleration_at(0.4).linear.x(), a, 1e-6 * a);
+  EXPECT_NEAR(wall.acceleration_at(0.4).linear.z(), 0., 1e-9);
 
   RigidBodyState s;
   wall.set_state(1., s);
-  EXPECT_EQ(wall.acceleration_at(1.).norm(), 0.);
+  EXPECT_EQ(wall.acceleration_at(1.).linear.norm(), 0.);
   s.velocity = Eigen::Vector3d(0.2, 0., -0.1);
   wall.set_state(1.1, s);
-  EXPECT_NEAR(wall.acceleration_at(1.1).x(), 2., 1e-12);
-  EXPECT_NEAR(wall.acceleration_at(1.1).z(), -1., 1e-12);
+  EXPECT_NEAR(wall.acceleration_at(1.1).linear.x(), 2., 1e-12);
+  EXPECT_NEAR(wall.acceleration_at(1.1).linear.z(), -1., 1e-12);
   wall.set_state(0.5, s); // the clock went back: a restart
-  EXPECT_EQ(wall.acceleration_at(0.5).norm(), 0.);
+  EXPECT_EQ(wall.acceleration_at(0.5).linear.norm(), 0.);
+}
+
+// A material point's acceleration in a rotating body, a_o + α × r + ω × (ω × r), against the
+// second difference of its world position: a 2-D slice body that moves along x and turns about
+// y with a growing rate, ω = α t, its origin accelerated by a.
+TEST(AcceleratedTank, MaterialPointAccelerationOfATurningBody)
+{
+  const double alpha = 2., a = 1.5;
+  const auto   motion = [=](const double t) {
+    RigidBodyState s;
+    s.position         = Eigen::Vector3d(0.5 * a * t * t, 0., 0.);
+    s.velocity         = Eigen::Vector3d(a * t, 0., 0.);
+    s.rotation         = Eigen::AngleAxisd(0.5 * alpha * t * t, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    s.angular_velocity = Eigen::Vector3d(0., alpha * t, 0.);
+    return s;
+  };
+  DynamicBoundaryWall<2> wall("tank", {Eigen::Vector2d::Zero()}, RigidBodyState());
+  wall.set_prescribed_motion(motion);
+  const double                t = 0.7, delta = 1e-4;
+  const RigidBodyAcceleration acc = wall.acceleration_at(t);
+  EXPECT_NEAR(acc.angular.y(), alpha, 1e-6 * alpha);
+  const Eigen::Vector2d p(0.3, -0.2); // body frame
+  const auto            world = [&](const double time) {
+    return DynamicBoundaryWall<2>::world_point(motion(time), p);
+  };
+  const Eigen::Vector2d expected = (world(t + delta) - 2. * world(t) + world(t - delta)) / (delta * delta);
+  const Eigen::Vector3d at       = acc.at(motion(t), to_3d<2>(world(t)));
+  EXPECT_NEAR(at.x(), expected.x(), 1e-5 * expected.norm());
+  EXPECT_NEAR(at.z(), expected.y(), 1e-5 * expected.norm());
+  EXPECT_EQ(at.y(), 0.);
+
+  // From two set_state calls.
+  DynamicBoundaryWall<2> set("tank", {Eigen::Vector2d::Zero()}, RigidBodyState());
+  set.set_state(1., motion(1.));
+  set.set_state(1.2, motion(1.2));
+  EXPECT_NEAR(set.acceleration_at(1.2).angular.y(), alpha, 1e-12);
 }

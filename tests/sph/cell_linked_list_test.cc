@@ -71,6 +71,63 @@ TEST(CellLinkedList, FindsAllPairs3D)
   check_neighbours<3>(2);
 }
 
+// The near-box search visits every particle within a radius of any point, the point in or
+// near the grid (a radius below and above the cell size, points near the grid's edges), and
+// no index twice.
+template <int dim>
+void check_ranges_near(const double radius)
+{
+  const double      support = 0.1;
+  const std::size_t n       = 800;
+  std::mt19937      rng(5);
+  std::uniform_real_distribution<double> u(0., 0.5), w(-0.02, 0.52);
+  std::array<std::vector<double>, dim>   x;
+  for (int d = 0; d < dim; ++d)
+    for (std::size_t i = 0; i < n; ++i)
+      x[d].push_back(u(rng));
+  std::array<double, dim> lo, hi;
+  lo.fill(0.);
+  hi.fill(0.5);
+  CellLinkedList<dim> cells;
+  cells.reinit(lo, hi, support, 1);
+  std::array<const double *, dim> c;
+  for (int d = 0; d < dim; ++d)
+    c[d] = x[d].data();
+  ASSERT_EQ(cells.build(c, n), 0u);
+  const auto &order = cells.order();
+  for (int trial = 0; trial < 200; ++trial)
+    {
+      std::array<double, dim> p;
+      for (int d = 0; d < dim; ++d)
+        p[d] = w(rng);
+      std::multiset<std::uint32_t> visited;
+      cells.for_each_range_near(p.data(), radius, [&](std::uint32_t b, std::uint32_t e) {
+        for (std::uint32_t j = b; j < e; ++j)
+          visited.insert(order[j]);
+      });
+      for (std::uint32_t i = 0; i < n; ++i)
+        {
+          double r2 = 0;
+          for (int d = 0; d < dim; ++d)
+            r2 += std::pow(x[d][i] - p[d], 2);
+          if (r2 < radius * radius)
+            {
+              EXPECT_EQ(visited.count(i), 1u) << "particle " << i << ", trial " << trial;
+            }
+        }
+      for (const std::uint32_t i : visited)
+        EXPECT_EQ(visited.count(i), 1u);
+    }
+}
+
+TEST(CellLinkedList, RangesNearAPointHoldItsNeighbours)
+{
+  check_ranges_near<2>(0.015);
+  check_ranges_near<2>(0.13);
+  check_ranges_near<3>(0.015);
+  check_ranges_near<3>(0.13);
+}
+
 TEST(CellLinkedList, ReportsParticlesOutsideTheDomain)
 {
   CellLinkedList<2> cells;

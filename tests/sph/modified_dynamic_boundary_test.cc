@@ -128,6 +128,52 @@ TEST(ModifiedDynamicBoundary, HydrostaticStart3d)
   EXPECT_LT(std::abs(mdbc.gap), 0.1 * dx);
 }
 
+// Newton's third law between the fluid and the walls: over every interval the fluid's momentum
+// changes by its weight's impulse less the impulse of the walls' wrench, M g Δt − ∫F dt. The
+// pair forces are antisymmetric, so this holds to round-off only if the wrench also carries
+// the reaction of mDBC's penetration control, which the impact of water dropped 0.1 m sets
+// off: without the reaction the balance misses by 31 % of M g Δt in the impact's interval, with
+// it by 9e-8.
+TEST(ModifiedDynamicBoundary, FluidAndWallsExchangeMomentumThroughAnImpact)
+{
+  FluidParameters prm;
+  prm.particle_spacing = dx;
+  prm.speed_of_sound   = 10. * std::sqrt(g * (depth + 0.1));
+  prm.wall_boundary    = WallBoundary::mdbc;
+  prm.breadth          = 0.1;
+  RectangularTank tank;
+  tank.length          = 0.3;
+  tank.height          = 0.4;
+  const auto particles = generate_tank_particles<2>(
+    tank, prm, [](const Eigen::Vector2d &p) { return p[1] > 0.1 && p[1] < 0.1 + depth; });
+  WeaklyCompressibleSPH<2> sph(prm);
+  sph.add_fluid(particles.fluid_positions, particles.fluid_densities, particles.particle_mass);
+  DynamicBoundaryWall<2> body("tank", particles.wall_positions, RigidBodyState());
+  body.set_containment(particles.inner_box);
+  body.set_ghost_nodes(particles.wall_ghost_nodes);
+  sph.add_wall_body(std::move(body), particles.wall_densities, particles.particle_mass);
+  sph.initialize(0.);
+
+  const double          mass = sph.total_fluid_mass() * prm.breadth;
+  const auto momentum = [&]() -> Eigen::Vector3d { return to_3d<2>(sph.fluid_momentum()) * prm.breadth; };
+  Eigen::Vector3d       p0       = momentum();
+  double                worst    = 0;
+  for (double t = 0.05; t <= 0.6 + 1e-9; t += 0.05)
+    {
+      sph.body(0).window().reset();
+      sph.advance_to(t);
+      const double          interval = sph.body(0).window().window_length();
+      const Eigen::Vector3d impulse  = sph.body(0).window().average().force * interval;
+      const Eigen::Vector3d p1       = momentum();
+      const Eigen::Vector3d residual = (p1 - p0) - (mass * prm.gravity * interval - impulse);
+      worst = std::max(worst, residual.norm() / (mass * g * interval));
+      p0    = p1;
+    }
+  std::cout << "largest momentum residual / (M g dt): " << worst << std::endl;
+  EXPECT_EQ(sph.excluded_particles().count(), std::size_t{0});
+  EXPECT_LT(worst, 1e-4);
+}
+
 // mDBC needs a ghost node per wall particle.
 TEST(ModifiedDynamicBoundary, WallWithoutGhostNodesRefused)
 {

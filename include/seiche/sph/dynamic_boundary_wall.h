@@ -39,11 +39,12 @@ namespace seiche::sph
 
     RigidBodyState state_at(double t) const;
 
-    /// The linear acceleration of the body-frame origin at t (world axes, m/s²), from the
-    /// velocities: a central difference of a prescribed motion's velocity, or the difference
-    /// of the velocities of the last two set_state calls over their time apart (zero after
-    /// the first call, or when the clock went back; unchanged by a call at the same time).
-    Eigen::Vector3d acceleration_at(double t) const;
+    /// The body's acceleration at t (that of its body-frame origin and the angular one, world
+    /// axes), from the velocities: a central difference of a prescribed motion's velocities,
+    /// or the difference of the velocities of the last two set_state calls over their time
+    /// apart (zero after the first call, or when the clock went back; unchanged by a call at
+    /// the same time).
+    RigidBodyAcceleration acceleration_at(double t) const;
 
     /// Fluid particles found outside this box (body frame, grown by a tolerance) have
     /// penetrated the wall: at the start the run refuses to begin, later they are excluded
@@ -84,7 +85,7 @@ namespace seiche::sph
     std::function<RigidBodyState(double)>  prescribed;
     double                                 set_time = 0;
     RigidBodyState                         set_state_value;
-    Eigen::Vector3d                        set_acceleration = Eigen::Vector3d::Zero();
+    RigidBodyAcceleration                  set_acceleration;
     std::optional<Box>                     containment;
     Wrench                                 latest;
     WrenchAverager                         averager;

@@ -31,6 +31,22 @@ namespace seiche::sph
     }
   };
 
+  /// A rigid body's acceleration: of its body-frame origin and its angular acceleration, world
+  /// axes.
+  struct RigidBodyAcceleration
+  {
+    Eigen::Vector3d linear  = Eigen::Vector3d::Zero(); ///< of the origin (m/s²)
+    Eigen::Vector3d angular = Eigen::Vector3d::Zero(); ///< (rad/s²)
+
+    /// The acceleration of the body's material point at world position x in state s:
+    /// a_o + α × r + ω × (ω × r), r = x − x_o.
+    Eigen::Vector3d at(const RigidBodyState &s, const Eigen::Vector3d &x) const
+    {
+      const Eigen::Vector3d r = x - s.position;
+      return linear + angular.cross(r) + s.angular_velocity.cross(s.angular_velocity.cross(r));
+    }
+  };
+
   /// Force (N) and moment (N m) of the fluid on a body, world axes, moment about the body-frame
   /// origin. 2-D runs give whole-body values (per unit breadth × breadth).
   struct Wrench

@@ -181,7 +181,9 @@ namespace seiche::sph
                 const std::array<std::vector<double>, dim> &v, const std::vector<double> &r,
                 const std::vector<float> &mass, const std::vector<std::int32_t> &body);
     void place_wall_particle(std::size_t i, const std::vector<RigidBodyState> &states);
-    Eigen::Vector3d tank_acceleration_at(double time) const;
+    /// The linear acceleration of body 0, the tank, among the bodies' `accelerations` (zero
+    /// without bodies).
+    static Eigen::Vector3d tank_acceleration_of(const std::vector<RigidBodyAcceleration> &accelerations);
     /// The rates from the mirrors, in a region; the tank's acceleration enters the Fourtakas
     /// diffusion.
     void pair_loop(const Eigen::Vector3d &tank_acc, bool end_with_barrier);
@@ -195,21 +197,26 @@ namespace seiche::sph
     void mdbc_wall_densities(const std::array<std::vector<double>, dim> &x, std::vector<double> &r,
                              const std::vector<float> &mass, const std::vector<std::int32_t> &body,
                              const std::vector<std::int32_t>    &slot,
-                             const std::vector<RigidBodyState>  &states,
-                             const std::vector<Eigen::Vector3d> &accelerations);
+                             const std::vector<RigidBodyState>        &states,
+                             const std::vector<RigidBodyAcceleration> &accelerations);
     template <class Kernel>
     void mdbc_wall_densities_with(const Kernel &kernel, const std::array<std::vector<double>, dim> &x,
                                   std::vector<double> &r, const std::vector<float> &mass,
                                   const std::vector<std::int32_t>    &body,
                                   const std::vector<std::int32_t>    &slot,
-                                  const std::vector<RigidBodyState>  &states,
-                                  const std::vector<Eigen::Vector3d> &accelerations);
-    /// The bodies' accelerations at `time` (m/s², world).
-    std::vector<Eigen::Vector3d> body_accelerations(double time) const;
+                                  const std::vector<RigidBodyState>        &states,
+                                  const std::vector<RigidBodyAcceleration> &accelerations);
+    /// The bodies' accelerations at `time` (world axes).
+    std::vector<RigidBodyAcceleration> body_accelerations(double time) const;
     /// mDBC's penetration control: per fluid particle approaching a first wall layer, the
-    /// wall normal and the outward normal speed its corrector keeps at least (in a region,
-    /// ends with a barrier).
+    /// wall normal, the outward normal speed its corrector keeps at least and the body of the
+    /// nearest of those walls (in a region, ends with a barrier).
     void approach_limits(const std::vector<RigidBodyState> &states);
+    /// The reaction of the penetration control on the walls: −m_i Δu_i / Δt, Δu_i = dvn n̂_i
+    /// the change of fluid particle i's velocity in a step dt, into chunk k's wrench of
+    /// approach_body[i], its moment taken at the particle (at t + dt/2, in `states`).
+    void add_penetration_reaction(std::size_t k, std::size_t i, double dvn, double dt,
+                                  const std::vector<RigidBodyState> &states);
     /// Particle shifting (FluidParameters::particle_shifting): each fluid particle's
     /// displacement for a step dt into `shift`, from the mirrors, in a region (ends with a
     /// barrier).
@@ -256,10 +263,12 @@ namespace seiche::sph
     std::vector<PairReal> frho, finv_rho, fpress, fsound, ffluid, fmass, drho, visc_rate;
 
     // Per fluid particle, the penetration control of the current step (mDBC only): the mean
-    // normal of the first-layer walls it approaches, the least outward normal speed, a flag.
+    // normal of the first-layer walls it approaches, the least outward normal speed, a flag,
+    // and the body that takes the reaction.
     std::array<std::vector<double>, dim> approach_normal;
     std::vector<double>                  approach_speed;
     std::vector<char>                    approaching;
+    std::vector<std::int32_t>            approach_body;
 
     // Per particle, the shifting displacement of the current step (fluid; with shifting only).
     std::array<std::vector<double>, dim> shift;
@@ -298,7 +307,7 @@ namespace seiche::sph
     /// The bodies' states at the latest placement of their wall particles.
     std::vector<RigidBodyState> placed_states;
     /// The bodies' accelerations at that time.
-    std::vector<Eigen::Vector3d> placed_accelerations;
+    std::vector<RigidBodyAcceleration> placed_accelerations;
 
     /// Acceleration of body 0, the tank, at the time of the latest place_walls (m/s², world).
     Eigen::Vector3d tank_acceleration = Eigen::Vector3d::Zero();
