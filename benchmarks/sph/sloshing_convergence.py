@@ -3,14 +3,16 @@
 prm/sloshing_prescribed_2d.prm at several particle spacings, with the P1 peak and the fluid
 force amplitude on the tank and the wall time of each run.
 
-  sloshing_convergence.py SEICHE_BINARY OUTPUT_DIR DX [DX ...] [--until T]   (DX in m)
+  sloshing_convergence.py SEICHE_BINARY OUTPUT_DIR DX [DX ...] [--until T] [--fluid NAME=VALUE ...]
+  (DX in m)
 
 Filters as in the paper (doc/validation.md §1): pressure band-pass 0.001-300 Hz, force 0.005-4 Hz,
 2nd-order Butterworth, zero phase (sosfiltfilt), on the 1 kHz probe series. No analytic value
 exists at resonance: differences are stated against the finest spacing run.
 A completed run already in OUTPUT_DIR/dx_DX is reused. With --until T nothing is run: the series
 the runs have written so far (a run stopped before its end, too long for the session) are
-compared over the common window t <= T, the filters applied to that window.
+compared over the common window t <= T, the filters applied to that window. Each --fluid sets
+an entry of the .prm's Fluid subsection (e.g. --fluid "Wall boundary=mDBC"), in every run.
 Writes OUTPUT_DIR/sloshing_convergence.csv (with --until: sloshing_window_T.csv) and prints a
 Markdown table."""
 import csv, json, os, re, subprocess, sys
@@ -21,9 +23,21 @@ args = sys.argv[1:]
 until = float(args[args.index('--until') + 1]) if '--until' in args else None
 if until is not None:
     del args[args.index('--until'):args.index('--until') + 2]
+fluid = []
+while '--fluid' in args:
+    k = args.index('--fluid')
+    name, value = args[k + 1].split('=', 1)
+    fluid.append((name.strip(), value.strip()))
+    del args[k:k + 2]
 binary, out, spacings = args[0], args[1], [float(s) for s in args[2:]]
 here = os.path.dirname(os.path.abspath(__file__))
 base = open(os.path.join(here, '..', '..', 'prm', 'sloshing_prescribed_2d.prm')).read()
+for name, value in fluid:
+    entry = r'(?m)^(\s*)set %s\s*=.*$' % re.escape(name)
+    if re.search(entry, base):
+        base = re.sub(entry, lambda m: '%sset %s = %s' % (m.group(1), name, value), base)
+    else:
+        base = re.sub(r'(?m)^subsection Fluid$', 'subsection Fluid\n  set %s = %s' % (name, value), base, count=1)
 os.makedirs(out, exist_ok=True)
 
 

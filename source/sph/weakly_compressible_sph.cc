@@ -467,7 +467,8 @@ namespace seiche::sph
   //   p_w = p(ρ_g) + ρ0 (g − a_b)·(x_w − x_g),        ρ_w = p⁻¹(p_w),
   // with a_b the acceleration of the wall's body at the segment's midpoint (the pressure
   // cloning of DualSPHysics 5.4's mDBC, with the body's rotation: a_b = a_o + α × r +
-  // ω × (ω × r) is linear along the segment, so the midpoint rule integrates it exactly). English et al. continue ρ_g with the fitted gradient ∇ρ_g instead; in the impacts
+  // ω × (ω × r) is linear along the segment, so the midpoint rule integrates it exactly).
+  // English et al. continue ρ_g with the fitted gradient ∇ρ_g instead; in the impacts
   // of a resonant sway that gradient is noise, and the walls let the fluid through
   // (benchmarks/sph/README.md, "mDBC through the impacts"). Where the fluid around g is sparse
   // (Σ_j V_j W_gj < 0.1) or the system is ill-conditioned, ρ_g is the Shepard value
@@ -601,10 +602,10 @@ namespace seiche::sph
   // a roof impact: without this the resonant sway loses particles through the roof. The
   // velocity change m_i Δu_i is an impulse of the wall on the particle: its reaction,
   // −m_i Δu_i / Δt, joins the step's wrench of the body of the nearest of those walls, so
-  // that the fluid and the bodies exchange momentum exactly. The 1.75 Δx takes the first layer's
-  // ghost offsets, Δx on faces and up to √3 Δx at corners. The
-  // search covers only the cells within 1.5 Δx of the particle (its motion since the sort
-  // is far below the margin), a few cells instead of the 3^dim block.
+  // that the fluid and the bodies exchange momentum exactly. The 1.75 Δx takes the first
+  // layer's ghost offsets, Δx on faces and up to √3 Δx at corners. The search covers only the
+  // cells within 1.5 Δx of the particle (its motion since the sort is far below the margin),
+  // a few cells instead of the 3^dim block.
   template <int dim>
   void WeaklyCompressibleSPH<dim>::approach_limits(const std::vector<RigidBodyState> &states)
   {

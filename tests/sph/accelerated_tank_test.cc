@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <iostream>
 
 #include "tank_setup.h"
 
@@ -33,7 +34,12 @@ namespace
   struct TankAverages
   {
     std::array<double, 3> surface{}, pressure{};
-    std::size_t           excluded = 0;
+    /// Of the first wall layer of the rear (−x) and the front (+x) wall, from the bottom to
+    /// 30 mm below the surface: the mean pressure of its particles and their mean position
+    /// (tank frame).
+    std::array<double, 2>          wall_pressure{};
+    std::array<Eigen::Vector2d, 2> wall_position{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+    std::size_t                    excluded = 0;
   };
   constexpr std::array<double, 3> x_probe{-0.075, 0., 0.075};
   constexpr double                z_probe = 0.02;
@@ -70,6 +76,34 @@ namespace
             r.surface[k] += ElevationProbe<2>(Eigen::Vector2d(x_probe[k], 0.), 0.2).measure(*sph);
             r.pressure[k] += PressureProbe<2>(Eigen::Vector2d(x_probe[k], z_probe)).measure(*sph);
           }
+        std::array<double, 2>          p{};
+        std::array<Eigen::Vector2d, 2> x{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+        std::array<int, 2>             n{};
+        const RigidBodyState           state = sph->body(0).state_at(t);
+        for (std::size_t i = 0; i < sph->n_particles(); ++i)
+          {
+            if (sph->is_fluid(i))
+              continue;
+            const Eigen::Vector2d b = DynamicBoundaryWall<2>::body_point(state, sph->position(i));
+            const double          outside = std::abs(b[0]) - 0.5 * length;
+            if (outside > 0 && outside < dx && b[1] > 0 && b[1] < tilted_surface(b[0], depth, a) - 0.03)
+              {
+                const int w = b[0] < 0 ? 0 : 1;
+                p[w] += sph->pressure(i);
+                x[w] += b;
+                ++n[w];
+              }
+          }
+        for (int w = 0; w < 2; ++w)
+          {
+            r.wall_pressure[w] += p[w] / n[w];
+            r.wall_position[w] += x[w] / n[w];
+          }
+      }
+    for (int w = 0; w < 2; ++w)
+      {
+        r.wall_pressure[w] /= samples;
+        r.wall_position[w] /= samples;
       }
     for (int k = 0; k < 3; ++k)
       {
@@ -117,8 +151,10 @@ TEST(AcceleratedTank, TiltedHydrostaticState)
 
 // The same with mDBC walls, whose pressure is the ghost node's continued into the wall by the
 // apparent gravity g − a (weakly_compressible_sph.cc): they must keep the tilted state with the
-// same bounds. The test does not single out that term: without it the pressures read at the
-// side walls' interface move by 0.1–0.9 % at a = 0.3 g (Δx = 5 mm).
+// same bounds, and the first wall layer of the side walls must carry the tilted field itself.
+// That layer reads 1.8 % above the field at rest; accelerated it must read the same within
+// 0.8 % (measured +0.23 % rear, −0.50 % front; without the −a term −1.20 % and +2.17 %: the
+// term is ρ0 a Δx there, 15 Pa on 400–870 Pa).
 TEST(AcceleratedTank, TiltedHydrostaticStateWithModifiedWalls)
 {
   const double       a   = 0.3 * g;
@@ -131,6 +167,19 @@ TEST(AcceleratedTank, TiltedHydrostaticStateWithModifiedWalls)
       EXPECT_NEAR(acc.pressure[k], expected, 0.025 * expected) << "x = " << x_probe[k];
       const double rest_ratio = rest.pressure[k] / hydrostatic_pressure(rest, k, 0.);
       EXPECT_NEAR(acc.pressure[k] / expected, rest_ratio, 0.01) << "x = " << x_probe[k];
+    }
+  // The wall particles' own pressure continues the tilted field into the walls,
+  // ρ0 g (z_s(x) − z) at their mean position.
+  for (int w = 0; w < 2; ++w)
+    {
+      const auto ratio = [&](const TankAverages &r, const double acceleration) {
+        const Eigen::Vector2d x = r.wall_position[w];
+        return r.wall_pressure[w] /
+               (rho0 * g * (tilted_surface(x[0], r.surface[1], acceleration) - x[1]));
+      };
+      std::cout << (w == 0 ? "rear" : "front") << " wall: first layer / tilted field "
+                << ratio(acc, a) << ", at rest " << ratio(rest, 0.) << std::endl;
+      EXPECT_NEAR(ratio(acc, a), ratio(rest, 0.), 0.008);
     }
   EXPECT_EQ(acc.excluded, std::size_t{0});
   EXPECT_EQ(rest.excluded, std::size_t{0});

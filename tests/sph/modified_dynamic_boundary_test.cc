@@ -129,11 +129,16 @@ TEST(ModifiedDynamicBoundary, HydrostaticStart3d)
 }
 
 // Newton's third law between the fluid and the walls: over every interval the fluid's momentum
-// changes by its weight's impulse less the impulse of the walls' wrench, M g Δt − ∫F dt. The
-// pair forces are antisymmetric, so this holds to round-off only if the wrench also carries
-// the reaction of mDBC's penetration control, which the impact of water dropped 0.1 m sets
-// off: without the reaction the balance misses by 31 % of M g Δt in the impact's interval, with
-// it by 9e-8.
+// changes by its weight's impulse less the impulse of the walls' wrench, M g Δt − ∫F dt, and
+// its angular momentum about the tank's origin by the weight's moment less the walls' moment,
+// ∫ M g x_c dt − ∫M dt (y axis; x_c the centroid, integrated by the trapezoidal rule). The pair
+// forces are antisymmetric and central, so both hold to round-off and the integrator's
+// error only if the wrench also carries the reaction of mDBC's penetration control, with its
+// moment, which the impact of water dropped 0.1 m sets off. The column stands in the tank's
+// rear two thirds, so that the moments do not cancel by symmetry. Measured over 0.01 s
+// intervals to 0.25 s (after the impact, before the splash up the front wall): the largest
+// momentum residual 1e-7 of M g Δt, the angular one 0.003 of M g (L/2) Δt; without the
+// reaction 0.94 and 1.5.
 TEST(ModifiedDynamicBoundary, FluidAndWallsExchangeMomentumThroughAnImpact)
 {
   FluidParameters prm;
@@ -144,8 +149,9 @@ TEST(ModifiedDynamicBoundary, FluidAndWallsExchangeMomentumThroughAnImpact)
   RectangularTank tank;
   tank.length          = 0.3;
   tank.height          = 0.4;
-  const auto particles = generate_tank_particles<2>(
-    tank, prm, [](const Eigen::Vector2d &p) { return p[1] > 0.1 && p[1] < 0.1 + depth; });
+  const auto particles = generate_tank_particles<2>(tank, prm, [](const Eigen::Vector2d &p) {
+    return p[0] < 0.05 && p[1] > 0.1 && p[1] < 0.1 + depth;
+  });
   WeaklyCompressibleSPH<2> sph(prm);
   sph.add_fluid(particles.fluid_positions, particles.fluid_densities, particles.particle_mass);
   DynamicBoundaryWall<2> body("tank", particles.wall_positions, RigidBodyState());
@@ -154,24 +160,49 @@ TEST(ModifiedDynamicBoundary, FluidAndWallsExchangeMomentumThroughAnImpact)
   sph.add_wall_body(std::move(body), particles.wall_densities, particles.particle_mass);
   sph.initialize(0.);
 
-  const double          mass = sph.total_fluid_mass() * prm.breadth;
-  const auto momentum = [&]() -> Eigen::Vector3d { return to_3d<2>(sph.fluid_momentum()) * prm.breadth; };
-  Eigen::Vector3d       p0       = momentum();
-  double                worst    = 0;
-  for (double t = 0.05; t <= 0.6 + 1e-9; t += 0.05)
+  const double mass = sph.total_fluid_mass() * prm.breadth;
+  // Σ m v, Σ m (x × v)_y = Σ m (z u − x w) and the centroid's x, of the whole breadth.
+  struct Totals
+  {
+    Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
+    double          angular = 0, centroid_x = 0;
+  };
+  const auto totals = [&]() {
+    Totals r;
+    for (std::size_t i = 0; i < sph.n_particles(); ++i)
+      if (sph.is_fluid(i))
+        {
+          const double          m = sph.mass(i) * prm.breadth;
+          const Eigen::Vector2d x = sph.position(i), v = sph.velocity(i);
+          r.momentum += m * to_3d<2>(v);
+          r.angular += m * (x[1] * v[0] - x[0] * v[1]);
+          r.centroid_x += m * x[0] / mass;
+        }
+    return r;
+  };
+  Totals before      = totals();
+  double worst_p     = 0, worst_l = 0;
+  for (double t = 0.01; t <= 0.25 + 1e-9; t += 0.01)
     {
       sph.body(0).window().reset();
       sph.advance_to(t);
       const double          interval = sph.body(0).window().window_length();
-      const Eigen::Vector3d impulse  = sph.body(0).window().average().force * interval;
-      const Eigen::Vector3d p1       = momentum();
-      const Eigen::Vector3d residual = (p1 - p0) - (mass * prm.gravity * interval - impulse);
-      worst = std::max(worst, residual.norm() / (mass * g * interval));
-      p0    = p1;
+      const Wrench          walls    = sph.body(0).window().average();
+      const Totals          after    = totals();
+      const Eigen::Vector3d residual =
+        (after.momentum - before.momentum) - (mass * prm.gravity - walls.force) * interval;
+      const double gravity_moment = mass * g * 0.5 * (before.centroid_x + after.centroid_x);
+      const double angular_residual =
+        (after.angular - before.angular) - (gravity_moment - walls.moment.y()) * interval;
+      worst_p = std::max(worst_p, residual.norm() / (mass * g * interval));
+      worst_l = std::max(worst_l, std::abs(angular_residual) / (mass * g * 0.5 * tank.length * interval));
+      before  = after;
     }
-  std::cout << "largest momentum residual / (M g dt): " << worst << std::endl;
+  std::cout << "largest residual / (M g dt): momentum " << worst_p << "; angular momentum / (M g L/2 dt) "
+            << worst_l << std::endl;
   EXPECT_EQ(sph.excluded_particles().count(), std::size_t{0});
-  EXPECT_LT(worst, 1e-4);
+  EXPECT_LT(worst_p, 1e-4);
+  EXPECT_LT(worst_l, 0.01);
 }
 
 // mDBC needs a ghost node per wall particle.

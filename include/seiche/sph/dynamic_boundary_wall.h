@@ -41,9 +41,9 @@ namespace seiche::sph
 
     /// The body's acceleration at t (that of its body-frame origin and the angular one, world
     /// axes), from the velocities: a central difference of a prescribed motion's velocities,
-    /// or the difference of the velocities of the last two set_state calls over their time
-    /// apart (zero after the first call, or when the clock went back; unchanged by a call at
-    /// the same time).
+    /// or the difference of the velocities of the last two states set over their time apart
+    /// (the state given to the constructor counts as set at t = 0; zero when the clock went
+    /// back; unchanged by a call at the same time).
     RigidBodyAcceleration acceleration_at(double t) const;
 
     /// Fluid particles found outside this box (body frame, grown by a tolerance) have
@@ -68,7 +68,8 @@ namespace seiche::sph
     static Point world_velocity(const RigidBodyState &s, const Point &world_position);
     static Point body_point(const RigidBodyState &s, const Point &world_position);
 
-    /// The wrench of the latest force evaluation of a step, and its eq. 15 accumulator.
+    /// The wrench of the latest step (its force evaluation at mid-step, with the penetration
+    /// control's reactions, impulses over the step: spiky), and its eq. 15 accumulator.
     const Wrench &wrench() const { return latest; }
     void          record_wrench(const Wrench &w, double dt)
     {

@@ -212,16 +212,18 @@ namespace seiche::sph
     /// wall normal, the outward normal speed its corrector keeps at least and the body of the
     /// nearest of those walls (in a region, ends with a barrier).
     void approach_limits(const std::vector<RigidBodyState> &states);
-    /// The reaction of the penetration control on the walls: −m_i Δu_i / Δt, Δu_i = dvn n̂_i
-    /// the change of fluid particle i's velocity in a step dt, into chunk k's wrench of
-    /// approach_body[i], its moment taken at the particle (at t + dt/2, in `states`).
+    /// The reaction of the penetration control on the walls, −m_i Δu_i / dt (× the breadth in
+    /// 2-D), Δu_i = dvn n̂_i the change of fluid particle i's velocity in the step dt, into
+    /// chunk k's wrench of approach_body[i]; its moment is taken at the particle (at t + dt/2,
+    /// in `states`).
     void add_penetration_reaction(std::size_t k, std::size_t i, double dvn, double dt,
                                   const std::vector<RigidBodyState> &states);
     /// Particle shifting (FluidParameters::particle_shifting): each fluid particle's
     /// displacement for a step dt into `shift`, from the mirrors, in a region (ends with a
     /// barrier).
     void shifting_displacements(double dt);
-    /// The wrench of the wall particles of chunk k on each body, about the bodies' origins.
+    /// The wrench of the wall particles of chunk k on each body, about the bodies' origins
+    /// (the corrector adds the penetration control's reactions to it).
     void wrench_chunk(std::size_t k, const std::vector<RigidBodyState> &states);
     /// The sum of the chunks' wrenches, recorded with weight dt (eq. 15).
     void record_wrenches(double dt);
@@ -288,7 +290,8 @@ namespace seiche::sph
     /// Per thread, the pair loop's candidates of a cell, filtered from its neighbour block
     /// (12 arrays).
     std::vector<std::array<std::vector<PairReal>, 12>> pair_buffers;
-    /// Per chunk of particles and body, the wall particles' wrench.
+    /// Per chunk of particles and body, the wall particles' wrench and the penetration
+    /// control's reactions.
     std::vector<Wrench> wrench_partials;
     /// Of the latest evaluation: the largest fluid |a|², sound speed and viscous rate.
     double a_max2 = 0, c_max = 0, visc_max = 0;
