@@ -51,7 +51,7 @@ namespace seiche::rig
   }
 
   RigAssessment assess_rig(const RunResult &run, const MotionSchedule &schedule, const double band,
-                           const AssessmentCriteria &criteria)
+                           const AssessmentCriteria &criteria, const CellForceBands &force_bands)
   {
     RigAssessment a;
     a.peaks                = peaks_of(run, schedule, criteria);
@@ -60,8 +60,10 @@ namespace seiche::rig
     a.design_stress        = j.value;
     a.statistical_band     = j.statistical_band;
     a.verdict  = assessment::judge_stress(criteria.strength, a.design_stress, band + a.statistical_band);
-    a.axial_ok = run.peak_axial <= criteria.cell.rated_capacity;
-    a.side_ok  = run.peak_side <= criteria.cell.side_load_limit * criteria.cell.rated_capacity;
+    a.judged_axial = run.peak_axial * (1 + force_bands.axial);
+    a.judged_side  = run.peak_side * (1 + force_bands.side);
+    a.axial_ok     = a.judged_axial <= criteria.cell.rated_capacity;
+    a.side_ok      = a.judged_side <= criteria.cell.side_load_limit * criteria.cell.rated_capacity;
     a.cells_ok = a.axial_ok && a.side_ok;
 
     a.bolts_ok = true;

@@ -100,21 +100,28 @@ namespace seiche::rig
       return b;
     const double peak = statistic.of(this_run);
     b.runs.push_back({"this run", run.fluid.particle_spacing, run.coupling.multibody_time_step,
-                      this_run.peak_von_mises, this_run.peak_mean_f13, this_run.wall_time, peak});
+                      this_run.peak_von_mises, this_run.peak_mean_f13, this_run.wall_time,
+                      this_run.peak_axial, this_run.peak_side, peak});
     const auto companion = [&](const FluidRunSettings &v, const std::string &what) {
       const FluidRunResult r      = run_fluid<dim>(v);
       const double         judged = statistic.of(r);
       b.runs.push_back({what, v.fluid.particle_spacing, v.coupling.multibody_time_step,
-                        r.peak_von_mises, r.peak_mean_f13, r.wall_time, judged});
+                        r.peak_von_mises, r.peak_mean_f13, r.wall_time, r.peak_axial,
+                        r.peak_side, judged});
       b.companions_wall_time += r.wall_time;
       return judged;
     };
+    // Where each part's runs sit in b.runs: the Δx companion, the Δt_mbd companion and its
+    // reference (this run, or the Δx companion), the round-off companions.
+    int                      spacing_run = -1, step_run = -1, step_reference = 0;
+    std::vector<std::size_t> round_off_runs;
     std::vector<std::string> parts;
     double                   spacing_peak = 0;
     if (band.spacing_ratio > 0)
       {
         const FluidRunSettings v = band_companion(run, band, true, false);
         spacing_peak             = companion(v, "Δx companion");
+        spacing_run              = int(b.runs.size()) - 1;
         b.spacing                = relative_change(spacing_peak, peak);
         parts.push_back("Δx " + number(run.fluid.particle_spacing * 1e3) + " vs " +
                         number(v.fluid.particle_spacing * 1e3) + " mm: " +
@@ -126,6 +133,8 @@ namespace seiche::rig
         const FluidRunSettings v            = band_companion(run, band, at_companion, true);
         const double           reference    = at_companion ? spacing_peak : peak;
         b.time_step = relative_change(companion(v, "Δt_mbd companion"), reference);
+        step_run       = int(b.runs.size()) - 1;
+        step_reference = at_companion ? spacing_run : 0;
         parts.push_back("Δt_mbd " + number(run.coupling.multibody_time_step * 1e3) + " vs " +
                         number(v.coupling.multibody_time_step * 1e3) + " ms at Δx " +
                         number(v.fluid.particle_spacing * 1e3) + " mm: " +
@@ -135,14 +144,33 @@ namespace seiche::rig
       {
         b.round_off = 0;
         for (unsigned int k = 1; k <= band.round_off_runs; ++k)
-          b.round_off = std::max(b.round_off,
-                                 relative_change(companion(round_off_companion(run, band, k),
-                                                           "round-off companion " + std::to_string(k)),
-                                                 peak));
+          {
+            b.round_off = std::max(b.round_off,
+                                   relative_change(companion(round_off_companion(run, band, k),
+                                                             "round-off companion " + std::to_string(k)),
+                                                   peak));
+            round_off_runs.push_back(b.runs.size() - 1);
+          }
         parts.push_back("largest over " + std::to_string(band.round_off_runs) +
                         " shifted cell grids: " + number(100 * b.round_off) + " %");
       }
     b.band = std::max(b.spacing, 0.) + std::max(b.time_step, 0.) + std::max(b.round_off, 0.);
+    const auto force_band = [&](double BandRun::*force) {
+      const auto change = [&](const std::size_t k, const std::size_t reference) {
+        const double f0 = b.runs[reference].*force;
+        return f0 > 0 ? relative_change(b.runs[k].*force, f0) : 0.;
+      };
+      double sum = 0, round_off = 0;
+      if (spacing_run >= 0)
+        sum += change(spacing_run, 0);
+      if (step_run >= 0)
+        sum += change(step_run, step_reference);
+      for (const std::size_t k : round_off_runs)
+        round_off = std::max(round_off, change(k, 0));
+      return sum + round_off;
+    };
+    b.axial_force = force_band(&BandRun::peak_axial);
+    b.side_force  = force_band(&BandRun::peak_side);
     b.description = "change of the " + statistic.name + ", " + parts.front();
     for (std::size_t k = 1; k < parts.size(); ++k)
       b.description += "; " + parts[k];

@@ -74,8 +74,10 @@ TEST(PlatformFluidScene, CoarseRunRatioAboveOneAndPeakNearMaximumAcceleration)
 // The uncertainty band next to the verdict: its companions are the scene itself at
 // 1.5 Δx, at 2 Δt_mbd (window scaled alike) and on a cell grid shifted by Δx/3, so each
 // companion's peak must be that of an independent run of the scene at those settings; the band
-// is the sum of the three relative changes, and the verdict judges the band's upper edge: with a required safety factor between
-// the plain one, yield/σ_peak, and the band's, yield/(σ_peak (1 + band)), the verdict is "fail".
+// is the sum of the three relative changes, and the verdict judges the band's upper edge: with
+// a required safety factor between the plain one, yield/σ_peak, and the band's,
+// yield/(σ_peak (1 + band)), the verdict is "fail". The cells' peak axial and side forces get
+// their bands from the same runs, and the ratings judge their upper edges.
 // All runs share one explicit fluid domain: the automatic one grows with the companion's wall
 // thickness, which shifts the cell grid, and the impact peak of this chaotic flow moves by
 // several per cent under such round-off-level changes (benchmarks/coupling/README.md).
@@ -103,19 +105,28 @@ TEST(PlatformFluidScene, UncertaintyBandFromIndependentRunsJudgesItsUpperEdge)
     s.insert(s.end(), no_band.begin(), no_band.end());
     return s;
   };
-  const double peak   = run("plain", no_band)["peak_von_mises_fluid_Pa"];
-  const double coarse = run("coarse", with({{"Particle spacing", "0.024"}}))["peak_von_mises_fluid_Pa"];
-  const double longer = run("long_step", with({{"Multibody time step", "2e-3"},
-                                               {"Exchange interval", "2e-3"},
-                                               {"Probe interval", "2e-3"}}))["peak_von_mises_fluid_Pa"];
+  const nlohmann::json plain_run = run("plain", no_band);
+  const nlohmann::json coarse_run = run("coarse", with({{"Particle spacing", "0.024"}}));
+  const nlohmann::json long_run   = run("long_step", with({{"Multibody time step", "2e-3"},
+                                                          {"Exchange interval", "2e-3"},
+                                                          {"Probe interval", "2e-3"}}));
+  const double peak   = plain_run["peak_von_mises_fluid_Pa"];
+  const double coarse = coarse_run["peak_von_mises_fluid_Pa"];
+  const double longer = long_run["peak_von_mises_fluid_Pa"];
   // The round-off companion's domain: the lower corner moved by Δx/(1 + 2), as the scene does.
   std::ostringstream shifted;
   shifted << std::setprecision(17);
   for (const double v : {-0.75, -0.25, -0.2})
     shifted << v - 0.016 / 3 << ", ";
   shifted << "0.75, 0.25, 0.75";
-  const double regridded =
-    run("shifted", with({{"Fluid domain", shifted.str()}}))["peak_von_mises_fluid_Pa"];
+  const nlohmann::json shifted_run = run("shifted", with({{"Fluid domain", shifted.str()}}));
+  const double         regridded   = shifted_run["peak_von_mises_fluid_Pa"];
+  const auto force_band = [&](const std::string &key) {
+    const double f = plain_run[key];
+    return std::abs(coarse_run[key].get<double>() - f) / f +
+           std::abs(long_run[key].get<double>() - f) / f +
+           std::abs(shifted_run[key].get<double>() - f) / f;
+  };
   const double band_spacing  = std::abs(coarse - peak) / peak;
   const double band_step     = std::abs(longer - peak) / peak;
   const double band_round_off = std::abs(regridded - peak) / peak;
@@ -149,6 +160,18 @@ TEST(PlatformFluidScene, UncertaintyBandFromIndependentRunsJudgesItsUpperEdge)
   EXPECT_GT(j["safety_factor"].get<double>(), j["required_safety_factor"].get<double>());
   EXPECT_LT(j["safety_factor_with_band"].get<double>(), j["required_safety_factor"].get<double>());
   EXPECT_EQ(j["verdict"], "fail");
+  EXPECT_EQ(j["verdict_checks"]["stress"], false);
+  for (const std::string force : {"axial", "side"})
+    {
+      const std::string key  = "peak_" + force + "_force_N";
+      const double      band_f = force_band(key);
+      EXPECT_GT(band_f, 1e-4) << force;
+      EXPECT_NEAR(j["band_" + force + "_force"].get<double>(), band_f, 1e-6 * band_f) << force;
+      EXPECT_NEAR(j["peak_" + force + "_force_judged_N"].get<double>() /
+                    (plain_run[key].get<double>() * (1 + band_f)),
+                  1., 1e-6)
+        << force;
+    }
   std::cout << "peak " << peak << " Pa; band " << band << " (Δx " << band_spacing << ", Δt_mbd "
             << band_step << ", round-off " << band_round_off << "); safety " << safety << " → "
             << safety_band << std::endl;

@@ -117,3 +117,29 @@ TEST(PeriodPeaks, VerdictJudgesTheRuleChosen)
   EXPECT_DOUBLE_EQ(short_run.verdict.peak_von_mises, 23e6);
   EXPECT_DOUBLE_EQ(short_run.statistical_band, 0);
 }
+
+// The load-cell ratings judge the cells' peak forces at the upper edges of their own bands:
+// a side force within the limit fails once its band carries it over, as the stress does.
+TEST(PeriodPeaks, RatingsJudgeTheForceBandsUpperEdges)
+{
+  rig::AssessmentCriteria c;
+  c.strength.yield_strength = 215e6, c.strength.ultimate_strength = 505e6;
+  c.sn.amplitude_1 = 454e6, c.sn.amplitude_2 = 200e6, c.sn.endurance_limit = 200e6;
+  c.sn.ultimate_strength = 505e6;
+  rig::RunResult run = synthetic_run();
+  run.peak_axial     = 0.9 * c.cell.rated_capacity;
+  run.peak_side      = 0.9 * c.cell.side_load_limit * c.cell.rated_capacity;
+
+  const rig::RigAssessment plain = rig::assess_rig(run, schedule(), 0.05, c);
+  EXPECT_TRUE(plain.axial_ok && plain.side_ok && plain.cells_ok);
+  EXPECT_DOUBLE_EQ(plain.judged_side, run.peak_side);
+
+  const rig::RigAssessment banded = rig::assess_rig(run, schedule(), 0.05, c, {0.05, 0.2});
+  EXPECT_DOUBLE_EQ(banded.judged_axial, 1.05 * run.peak_axial);
+  EXPECT_DOUBLE_EQ(banded.judged_side, 1.2 * run.peak_side);
+  EXPECT_TRUE(banded.axial_ok);
+  EXPECT_FALSE(banded.side_ok);
+  EXPECT_FALSE(banded.cells_ok);
+  EXPECT_EQ(banded.verdict.verdict(), "fail");
+  EXPECT_TRUE(banded.verdict.stress_ok);
+}

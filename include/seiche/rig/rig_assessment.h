@@ -1,7 +1,8 @@
 // The safety assessment of the rig from a run's figures: the hot-spot stress against yield
 // and ultimate with the required factor, judged at the uncertainty band's upper edge
-// (assessment::judge_stress), the load cells' ratings, the bolts (simplified VDI 2230) and
-// fatigue (ASTM E1049 rainflow counting, Miner's sum on a Basquin S–N line). The judged
+// (assessment::judge_stress), the load cells' ratings (their peak forces at their own bands'
+// upper edges), the bolts (simplified VDI 2230) and fatigue (ASTM E1049 rainflow counting,
+// Miner's sum on a Basquin S–N line). The judged
 // stress is the run's largest peak, or the Gumbel return level of its per-period peaks for
 // the test duration with its confidence interval's upper half added to the band
 // (rig/period_peaks.h).
@@ -56,6 +57,9 @@ namespace seiche::rig
   {
     assessment::SafetyVerdict              verdict; ///< stress, with the checks below added
     bool                                   axial_ok = false, side_ok = false, cells_ok = false;
+    /// The cells' peak axial and side forces at their bands' upper edges (N): what the
+    /// ratings judge.
+    double                                 judged_axial = 0, judged_side = 0;
     std::array<assessment::BoltResult, 4>  bolts{};
     bool                                   bolts_ok = false;
     assessment::FatigueResult              fatigue;
@@ -86,9 +90,18 @@ namespace seiche::rig
   JudgedStress judged_stress(const RunResult &run, const MotionSchedule &schedule,
                              const AssessmentCriteria &criteria);
 
+  /// The relative uncertainty bands of the cells' peak axial and side forces.
+  struct CellForceBands
+  {
+    double axial = 0, side = 0;
+  };
+
   /// `band`: the relative uncertainty band of the peak stress from companion runs (0 when none
-  /// was computed). The Gumbel rule throws std::invalid_argument when the run has fewer than
-  /// 3 full periods or peaks that do not vary; the automatic rule then judges the maximum.
+  /// was computed); `force_bands` those of the cells' forces, which the load-cell ratings
+  /// judge at their upper edges as the stress is. The Gumbel rule throws
+  /// std::invalid_argument when the run has fewer than 3 full periods or peaks that do not
+  /// vary; the automatic rule then judges the maximum.
   RigAssessment assess_rig(const RunResult &run, const MotionSchedule &schedule, double band,
-                           const AssessmentCriteria &criteria);
+                           const AssessmentCriteria &criteria,
+                           const CellForceBands &force_bands = CellForceBands());
 } // namespace seiche::rig

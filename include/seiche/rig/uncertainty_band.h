@@ -5,8 +5,9 @@
 // two Δt_mbd (the exchange interval scaled alike), plus the largest change over companions on
 // cell grids shifted by fractions of Δx (the same physics, only the order of the floating-
 // point sums changed: the round-off scatter that the chaotic wall impacts amplify). The parts
-// are added, a conservative band for this run, the finer of each pair. Companions write no
-// files.
+// are added, a conservative band for this run, the finer of each pair. The cells' peak axial
+// and side forces get bands of their own from the same companions, formed alike, for the
+// load-cell ratings. Companions write no files.
 #pragma once
 
 #include <seiche/rig/fluid_run.h>
@@ -36,6 +37,7 @@ namespace seiche::rig
   {
     std::string what;
     double      spacing = 0, time_step = 0, peak_von_mises = 0, peak_mean_f13 = 0, wall_time = 0;
+    double      peak_axial = 0, peak_side = 0; ///< the cells' peak axial and side forces (N)
     double      judged_stress = 0; ///< the band's statistic of this run (Pa)
   };
 
@@ -50,6 +52,8 @@ namespace seiche::rig
   {
     /// Relative changes (fractions); −1 where not computed.
     double band = -1, spacing = -1, time_step = -1, round_off = -1;
+    /// The bands of the cells' peak axial and side forces (the same three parts, added).
+    double axial_force = -1, side_force = -1;
     double companions_wall_time = 0;
     std::string          description; ///< what was compared, for the report
     std::vector<BandRun> runs;        ///< this run first, then the companions

@@ -284,7 +284,8 @@ namespace seiche::app
           "Gumbel design stress" : "peak von Mises",
         [&](const rig::RunResult &r) { return rig::judged_stress(r, schedule, s.criteria).value; }};
       s.band       = rig::compute_uncertainty_band<dim>(s.settings, band, s.fluid, judged);
-      s.assessment = rig::assess_rig(s.fluid, s.settings.rig.schedule, std::max(s.band.band, 0.), s.criteria);
+      s.assessment = rig::assess_rig(s.fluid, s.settings.rig.schedule, std::max(s.band.band, 0.), s.criteria,
+                                     {std::max(s.band.axial_force, 0.), std::max(s.band.side_force, 0.)});
       timer.stop();
       s.wall_time = timer.wall_time();
       platform_scene::write_fluid_outputs(s, out);

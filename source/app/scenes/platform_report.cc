@@ -34,6 +34,8 @@ namespace seiche::app::platform_scene
       checks["stress"]             = judged ? json(v.stress_ok) : json(nullptr);
       j["verdict_checks"]          = checks;
       j["cells_ok"]                = a.cells_ok;
+      j["peak_axial_force_judged_N"] = a.judged_axial;
+      j["peak_side_force_judged_N"]  = a.judged_side;
       j["bolts_ok"]                = a.bolts_ok;
       j["fatigue_damage_per_hour"] = or_null(a.damage_per_hour, judged);
       j["endurance_ratio"]         = or_null(a.fatigue.endurance_ratio, judged);
@@ -43,12 +45,14 @@ namespace seiche::app::platform_scene
                                const rig::RigAssessment &a, const rig::AssessmentCriteria &c)
     {
       report.heading(2, "Load-cell ratings");
-      report.table({"quantity", "peak", "limit", "ok"},
+      report.table({"quantity", "peak", "judged (the band's upper edge)", "limit", "ok"},
                    {{"axial force", format_number(r.peak_axial) + " N",
+                     format_number(a.judged_axial) + " N",
                      format_number(c.cell.rated_capacity) + " N rated (" +
                        format_number(c.cell.safe_overload * c.cell.rated_capacity) + " N safe overload)",
                      a.axial_ok ? "yes" : "no"},
                     {"side force", format_number(r.peak_side) + " N",
+                     format_number(a.judged_side) + " N",
                      format_number(c.cell.side_load_limit * c.cell.rated_capacity) + " N",
                      a.side_ok ? "yes" : "no"}});
 
@@ -398,12 +402,15 @@ namespace seiche::app::platform_scene
     j["band_change_spacing"]       = band_part(band.spacing);
     j["band_change_time_step"]     = band_part(band.time_step);
     j["band_change_round_off"]     = band_part(band.round_off);
+    j["band_axial_force"]          = band_part(band.axial_force);
+    j["band_side_force"]           = band_part(band.side_force);
     j["band_wall_time_s"]          = band.companions_wall_time;
     json runs                      = json::array();
     for (const rig::BandRun &b : band.runs)
       runs.push_back({{"run", b.what}, {"particle_spacing_m", b.spacing},
                       {"multibody_time_step_s", b.time_step}, {"peak_von_mises_Pa", b.peak_von_mises},
-                      {"peak_mean_F1_F3_N", b.peak_mean_f13}, {"wall_time_s", b.wall_time},
+                      {"peak_mean_F1_F3_N", b.peak_mean_f13}, {"peak_axial_force_N", b.peak_axial},
+                      {"peak_side_force_N", b.peak_side}, {"wall_time_s", b.wall_time},
                       {"judged_stress_Pa", b.judged_stress}});
     j["band_runs"]               = runs;
     j["fluid_wall_time_s"]       = fluid.wall_time;
