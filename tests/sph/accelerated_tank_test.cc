@@ -122,31 +122,35 @@ namespace
     const double normal_depth = (tilted_surface(x_probe[k], r.surface[1], a) - z_probe) * cos_theta;
     return rho0 * std::hypot(g, a) * normal_depth;
   }
+
+  /// The tilted state's checks, the same for either wall. Tilt: tan θ = a/g from the two
+  /// outer stations. Pressure: at Δx = 5 mm the SPH pressure of this tank at rest lies about
+  /// 2 % above ρ0 g × depth, an offset of the resolution (the at-rest tank test allows 3 %),
+  /// hence 2.5 % on the absolute value; relative to that same run at rest, the accelerated
+  /// pressure must follow ρ0 |g − a| δ within 1 %: the part the tank-frame correction is
+  /// responsible for. Nothing left the run.
+  void expect_tilted_hydrostatic_state(const TankAverages &acc, const TankAverages &rest,
+                                       const double a)
+  {
+    const double tan_theta = (acc.surface[0] - acc.surface[2]) / (x_probe[2] - x_probe[0]);
+    EXPECT_NEAR(tan_theta, a / g, 0.03 * a / g);
+    for (int k = 0; k < 3; ++k)
+      {
+        const double expected = hydrostatic_pressure(acc, k, a);
+        EXPECT_NEAR(acc.pressure[k], expected, 0.025 * expected) << "x = " << x_probe[k];
+        const double rest_ratio = rest.pressure[k] / hydrostatic_pressure(rest, k, 0.);
+        EXPECT_NEAR(acc.pressure[k] / expected, rest_ratio, 0.01) << "x = " << x_probe[k];
+      }
+    EXPECT_EQ(acc.excluded, std::size_t{0});
+    EXPECT_EQ(rest.excluded, std::size_t{0});
+  }
 } // namespace
 
 TEST(AcceleratedTank, TiltedHydrostaticState)
 {
   const double       a   = 0.3 * g;
   const TankAverages acc = run_tank(a), rest = run_tank(0.);
-
-  // Tilt: tan θ = a/g from the two outer stations.
-  const double tan_theta = (acc.surface[0] - acc.surface[2]) / (x_probe[2] - x_probe[0]);
-  EXPECT_NEAR(tan_theta, a / g, 0.03 * a / g);
-
-  // Pressure. At Δx = 5 mm the SPH pressure of this tank at rest lies about 2 % above
-  // ρ0 g × depth: an offset of the resolution (the at-rest tank test allows 3 %), hence 2.5 %
-  // on the absolute value. Relative to that same run at rest, the accelerated pressure must
-  // follow ρ0 |g − a| δ within 1 %: the part the tank-frame correction is responsible for.
-  for (int k = 0; k < 3; ++k)
-    {
-      const double expected = hydrostatic_pressure(acc, k, a);
-      EXPECT_NEAR(acc.pressure[k], expected, 0.025 * expected) << "x = " << x_probe[k];
-      const double rest_ratio = rest.pressure[k] / hydrostatic_pressure(rest, k, 0.);
-      EXPECT_NEAR(acc.pressure[k] / expected, rest_ratio, 0.01) << "x = " << x_probe[k];
-    }
-  // Nothing left the run.
-  EXPECT_EQ(acc.excluded, std::size_t{0});
-  EXPECT_EQ(rest.excluded, std::size_t{0});
+  expect_tilted_hydrostatic_state(acc, rest, a);
 }
 
 // The same with mDBC walls, whose pressure is the ghost node's continued into the wall by the
@@ -159,15 +163,7 @@ TEST(AcceleratedTank, TiltedHydrostaticStateWithModifiedWalls)
 {
   const double       a   = 0.3 * g;
   const TankAverages acc = run_tank(a, WallBoundary::mdbc), rest = run_tank(0., WallBoundary::mdbc);
-  const double tan_theta = (acc.surface[0] - acc.surface[2]) / (x_probe[2] - x_probe[0]);
-  EXPECT_NEAR(tan_theta, a / g, 0.03 * a / g);
-  for (int k = 0; k < 3; ++k)
-    {
-      const double expected = hydrostatic_pressure(acc, k, a);
-      EXPECT_NEAR(acc.pressure[k], expected, 0.025 * expected) << "x = " << x_probe[k];
-      const double rest_ratio = rest.pressure[k] / hydrostatic_pressure(rest, k, 0.);
-      EXPECT_NEAR(acc.pressure[k] / expected, rest_ratio, 0.01) << "x = " << x_probe[k];
-    }
+  expect_tilted_hydrostatic_state(acc, rest, a);
   // The wall particles' own pressure continues the tilted field into the walls,
   // ρ0 g (z_s(x) − z) at their mean position.
   for (int w = 0; w < 2; ++w)
@@ -181,8 +177,6 @@ TEST(AcceleratedTank, TiltedHydrostaticStateWithModifiedWalls)
                 << ratio(acc, a) << ", at rest " << ratio(rest, 0.) << std::endl;
       EXPECT_NEAR(ratio(acc, a), ratio(rest, 0.), 0.008);
     }
-  EXPECT_EQ(acc.excluded, std::size_t{0});
-  EXPECT_EQ(rest.excluded, std::size_t{0});
 }
 
 // The tank's acceleration the correction uses: exact for a prescribed constant acceleration

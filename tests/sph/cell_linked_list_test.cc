@@ -13,26 +13,36 @@
 
 using namespace seiche::sph;
 
+/// n particles uniformly random in [0, 0.5]^dim, binned into `cells` (support 0.1) over that box.
 template <int dim>
-void check_neighbours(const unsigned int cells_per_support)
+std::array<std::vector<double>, dim> random_particles(const std::size_t n, const unsigned int seed,
+                                                      const unsigned int   cells_per_support,
+                                                      CellLinkedList<dim> &cells)
 {
-  const double       support = 0.1;
-  const std::size_t  n       = 600;
-  std::mt19937       rng(7);
+  std::mt19937                           rng(seed);
   std::uniform_real_distribution<double> u(0., 0.5);
-  std::array<std::vector<double>, dim> x;
+  std::array<std::vector<double>, dim>   x;
   for (int d = 0; d < dim; ++d)
     for (std::size_t i = 0; i < n; ++i)
       x[d].push_back(u(rng));
   std::array<double, dim> lo, hi;
   lo.fill(0.);
   hi.fill(0.5);
-  CellLinkedList<dim> cells;
-  cells.reinit(lo, hi, support, cells_per_support);
+  cells.reinit(lo, hi, 0.1, cells_per_support);
   std::array<const double *, dim> c;
   for (int d = 0; d < dim; ++d)
     c[d] = x[d].data();
-  ASSERT_EQ(cells.build(c, n), 0u);
+  EXPECT_EQ(cells.build(c, n), 0u);
+  return x;
+}
+
+template <int dim>
+void check_neighbours(const unsigned int cells_per_support)
+{
+  const double        support = 0.1;
+  const std::size_t   n       = 600;
+  CellLinkedList<dim> cells;
+  const auto          x = random_particles<dim>(n, 7, cells_per_support, cells);
   const auto &order = cells.order();
   std::set<std::pair<std::uint32_t, std::uint32_t>> found, expected;
   for (std::size_t i = 0; i < n; ++i)
@@ -77,23 +87,11 @@ TEST(CellLinkedList, FindsAllPairs3D)
 template <int dim>
 void check_ranges_near(const double radius)
 {
-  const double      support = 0.1;
-  const std::size_t n       = 800;
-  std::mt19937      rng(5);
-  std::uniform_real_distribution<double> u(0., 0.5), w(-0.02, 0.52);
-  std::array<std::vector<double>, dim>   x;
-  for (int d = 0; d < dim; ++d)
-    for (std::size_t i = 0; i < n; ++i)
-      x[d].push_back(u(rng));
-  std::array<double, dim> lo, hi;
-  lo.fill(0.);
-  hi.fill(0.5);
+  const std::size_t   n = 800;
   CellLinkedList<dim> cells;
-  cells.reinit(lo, hi, support, 1);
-  std::array<const double *, dim> c;
-  for (int d = 0; d < dim; ++d)
-    c[d] = x[d].data();
-  ASSERT_EQ(cells.build(c, n), 0u);
+  const auto          x = random_particles<dim>(n, 5, 1, cells);
+  std::mt19937        rng(3);
+  std::uniform_real_distribution<double> w(-0.02, 0.52);
   const auto &order = cells.order();
   for (int trial = 0; trial < 200; ++trial)
     {

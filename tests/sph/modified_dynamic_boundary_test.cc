@@ -15,6 +15,8 @@
 #include <cmath>
 #include <iostream>
 
+#include "tank_setup.h"
+
 using namespace seiche::sph;
 
 namespace
@@ -149,15 +151,9 @@ TEST(ModifiedDynamicBoundary, FluidAndWallsExchangeMomentumThroughAnImpact)
   RectangularTank tank;
   tank.length          = 0.3;
   tank.height          = 0.4;
-  const auto particles = generate_tank_particles<2>(tank, prm, [](const Eigen::Vector2d &p) {
-    return p[0] < 0.05 && p[1] > 0.1 && p[1] < 0.1 + depth;
-  });
-  WeaklyCompressibleSPH<2> sph(prm);
-  sph.add_fluid(particles.fluid_positions, particles.fluid_densities, particles.particle_mass);
-  DynamicBoundaryWall<2> body("tank", particles.wall_positions, RigidBodyState());
-  body.set_containment(particles.inner_box);
-  body.set_ghost_nodes(particles.wall_ghost_nodes);
-  sph.add_wall_body(std::move(body), particles.wall_densities, particles.particle_mass);
+  const auto simulation = test_support::make_tank_simulation<2>(
+    prm, tank, [](const Eigen::Vector2d &p) { return p[0] < 0.05 && p[1] > 0.1 && p[1] < 0.1 + depth; });
+  WeaklyCompressibleSPH<2> &sph = *simulation;
   sph.initialize(0.);
 
   const double mass = sph.total_fluid_mass() * prm.breadth;
