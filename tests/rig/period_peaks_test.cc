@@ -120,7 +120,7 @@ TEST(PeriodPeaks, VerdictJudgesTheRuleChosen)
 
 // The load-cell ratings judge the cells' peak forces at the upper edges of their own bands:
 // a side force within the limit fails once its band carries it over, as the stress does.
-TEST(PeriodPeaks, RatingsJudgeTheForceBandsUpperEdges)
+TEST(RigAssessment, RatingsJudgeTheForceBandsUpperEdges)
 {
   rig::AssessmentCriteria c;
   c.strength.yield_strength = 215e6, c.strength.ultimate_strength = 505e6;
@@ -132,6 +132,7 @@ TEST(PeriodPeaks, RatingsJudgeTheForceBandsUpperEdges)
 
   const rig::RigAssessment plain = rig::assess_rig(run, schedule(), 0.05, c);
   EXPECT_TRUE(plain.axial_ok && plain.side_ok && plain.cells_ok);
+  EXPECT_EQ(plain.verdict.verdict(), "pass");
   EXPECT_DOUBLE_EQ(plain.judged_side, run.peak_side);
 
   const rig::RigAssessment banded = rig::assess_rig(run, schedule(), 0.05, c, {0.05, 0.2});

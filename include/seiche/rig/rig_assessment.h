@@ -2,10 +2,9 @@
 // and ultimate with the required factor, judged at the uncertainty band's upper edge
 // (assessment::judge_stress), the load cells' ratings (their peak forces at their own bands'
 // upper edges), the bolts (simplified VDI 2230) and fatigue (ASTM E1049 rainflow counting,
-// Miner's sum on a Basquin S–N line). The judged
-// stress is the run's largest peak, or the Gumbel return level of its per-period peaks for
-// the test duration with its confidence interval's upper half added to the band
-// (rig/period_peaks.h).
+// Miner's sum on a Basquin S–N line). The judged stress is the run's largest peak, or the
+// Gumbel return level of its per-period peaks for the test duration with its confidence
+// interval's upper half added to the band (rig/period_peaks.h).
 #pragma once
 
 #include <seiche/assessment/bolt_check.h>

@@ -52,7 +52,8 @@ namespace seiche::rig
   {
     /// Relative changes (fractions); −1 where not computed.
     double band = -1, spacing = -1, time_step = -1, round_off = -1;
-    /// The bands of the cells' peak axial and side forces (the same three parts, added).
+    /// The bands of the cells' peak axial and side forces (the same three parts, added; −1
+    /// where not computed).
     double axial_force = -1, side_force = -1;
     double companions_wall_time = 0;
     std::string          description; ///< what was compared, for the report

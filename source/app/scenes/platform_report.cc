@@ -4,6 +4,7 @@
 #include <seiche/io/summary_json.h>
 #include <seiche/sph/fluid_parameters.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <optional>
@@ -45,7 +46,7 @@ namespace seiche::app::platform_scene
                                const rig::RigAssessment &a, const rig::AssessmentCriteria &c)
     {
       report.heading(2, "Load-cell ratings");
-      report.table({"quantity", "peak", "judged (the band's upper edge)", "limit", "ok"},
+      report.table({"quantity", "peak", "judged: peak × (1 + its band; 0 without)", "limit", "ok"},
                    {{"axial force", format_number(r.peak_axial) + " N",
                      format_number(a.judged_axial) + " N",
                      format_number(c.cell.rated_capacity) + " N rated (" +
@@ -502,9 +503,13 @@ namespace seiche::app::platform_scene
                           format_number(b.time_step * 1e3) + " ms",
                           format_number(b.peak_von_mises / 1e6) + " MPa",
                           format_number(b.judged_stress / 1e6) + " MPa",
-                          format_number(b.peak_mean_f13) + " N", format_number(b.wall_time) + " s"});
+                          format_number(b.peak_mean_f13) + " N", format_number(b.peak_axial) + " N",
+                          format_number(b.peak_side) + " N", format_number(b.wall_time) + " s"});
         report.table({"run", "Δx", "Δt_mbd", "peak von Mises", "judged stress", "peak mean(F1, F3)",
-                      "wall time"}, rows);
+                      "peak axial force", "peak side force", "wall time"}, rows);
+        report.paragraph("Bands of the cells' forces, formed as the stress band: axial " +
+                         format_number(100 * std::max(band.axial_force, 0.)) + " %, side " +
+                         format_number(100 * std::max(band.side_force, 0.)) + " %.");
       }
     if (!period_report.str().empty())
       report.paragraph(period_report.str());
