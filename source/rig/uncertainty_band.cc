@@ -1,6 +1,7 @@
 #include <seiche/io/markdown_report.h>
 #include <seiche/rig/uncertainty_band.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -98,79 +99,79 @@ namespace seiche::rig
     UncertaintyBand b;
     if (!band.any())
       return b;
-    const double peak = statistic.of(this_run);
     b.runs.push_back({"this run", run.fluid.particle_spacing, run.coupling.multibody_time_step,
                       this_run.peak_von_mises, this_run.peak_mean_f13, this_run.wall_time,
-                      this_run.peak_axial, this_run.peak_side, peak});
+                      this_run.peak_axial, this_run.peak_side, statistic.of(this_run)});
     const auto companion = [&](const FluidRunSettings &v, const std::string &what) {
-      const FluidRunResult r      = run_fluid<dim>(v);
-      const double         judged = statistic.of(r);
+      const FluidRunResult r = run_fluid<dim>(v);
       b.runs.push_back({what, v.fluid.particle_spacing, v.coupling.multibody_time_step,
                         r.peak_von_mises, r.peak_mean_f13, r.wall_time, r.peak_axial,
-                        r.peak_side, judged});
+                        r.peak_side, statistic.of(r)});
       b.companions_wall_time += r.wall_time;
-      return judged;
+      return b.runs.size() - 1;
     };
     // Where each part's runs sit in b.runs: the Δx companion, the Δt_mbd companion and its
     // reference (this run, or the Δx companion), the round-off companions.
     int                      spacing_run = -1, step_run = -1, step_reference = 0;
     std::vector<std::size_t> round_off_runs;
-    std::vector<std::string> parts;
-    double                   spacing_peak = 0;
     if (band.spacing_ratio > 0)
-      {
-        const FluidRunSettings v = band_companion(run, band, true, false);
-        spacing_peak             = companion(v, "Δx companion");
-        spacing_run              = int(b.runs.size()) - 1;
-        b.spacing                = relative_change(spacing_peak, peak);
-        parts.push_back("Δx " + number(run.fluid.particle_spacing * 1e3) + " vs " +
-                        number(v.fluid.particle_spacing * 1e3) + " mm: " +
-                        number(100 * b.spacing) + " %");
-      }
+      spacing_run = int(companion(band_companion(run, band, true, false), "Δx companion"));
     if (band.time_step_ratio > 0)
       {
-        const bool             at_companion = band.time_step_at_companion;
-        const FluidRunSettings v            = band_companion(run, band, at_companion, true);
-        const double           reference    = at_companion ? spacing_peak : peak;
-        b.time_step = relative_change(companion(v, "Δt_mbd companion"), reference);
-        step_run       = int(b.runs.size()) - 1;
+        const bool at_companion = band.time_step_at_companion;
+        step_run       = int(companion(band_companion(run, band, at_companion, true), "Δt_mbd companion"));
         step_reference = at_companion ? spacing_run : 0;
-        parts.push_back("Δt_mbd " + number(run.coupling.multibody_time_step * 1e3) + " vs " +
-                        number(v.coupling.multibody_time_step * 1e3) + " ms at Δx " +
-                        number(v.fluid.particle_spacing * 1e3) + " mm: " +
-                        number(100 * b.time_step) + " %");
       }
-    if (band.round_off_runs > 0)
+    for (unsigned int k = 1; k <= band.round_off_runs; ++k)
+      round_off_runs.push_back(
+        companion(round_off_companion(run, band, k), "round-off companion " + std::to_string(k)));
+
+    // One rule for the judged stress and the cells' forces: each part the relative change of
+    // the figure, the round-off part the largest over its companions; −1 where not computed.
+    struct Parts
+    {
+      double spacing = -1, time_step = -1, round_off = -1;
+      double sum() const
       {
-        b.round_off = 0;
-        for (unsigned int k = 1; k <= band.round_off_runs; ++k)
-          {
-            b.round_off = std::max(b.round_off,
-                                   relative_change(companion(round_off_companion(run, band, k),
-                                                             "round-off companion " + std::to_string(k)),
-                                                   peak));
-            round_off_runs.push_back(b.runs.size() - 1);
-          }
-        parts.push_back("largest over " + std::to_string(band.round_off_runs) +
-                        " shifted cell grids: " + number(100 * b.round_off) + " %");
+        return std::max(spacing, 0.) + std::max(time_step, 0.) + std::max(round_off, 0.);
       }
-    b.band = std::max(b.spacing, 0.) + std::max(b.time_step, 0.) + std::max(b.round_off, 0.);
-    const auto force_band = [&](double BandRun::*force) {
-      const auto change = [&](const std::size_t k, const std::size_t reference) {
-        const double f0 = b.runs[reference].*force;
-        return f0 > 0 ? relative_change(b.runs[k].*force, f0) : 0.;
-      };
-      double sum = 0, round_off = 0;
-      if (spacing_run >= 0)
-        sum += change(spacing_run, 0);
-      if (step_run >= 0)
-        sum += change(step_run, step_reference);
-      for (const std::size_t k : round_off_runs)
-        round_off = std::max(round_off, change(k, 0));
-      return sum + round_off;
     };
-    b.axial_force = force_band(&BandRun::peak_axial);
-    b.side_force  = force_band(&BandRun::peak_side);
+    const auto parts_of = [&](double BandRun::*figure) {
+      const auto change = [&](const std::size_t k, const std::size_t reference) {
+        return relative_change(b.runs[k].*figure, b.runs[reference].*figure);
+      };
+      Parts p;
+      if (spacing_run >= 0)
+        p.spacing = change(spacing_run, 0);
+      if (step_run >= 0)
+        p.time_step = change(step_run, step_reference);
+      if (!round_off_runs.empty())
+        p.round_off = 0;
+      for (const std::size_t k : round_off_runs)
+        p.round_off = std::max(p.round_off, change(k, 0));
+      return p;
+    };
+    const Parts stress = parts_of(&BandRun::judged_stress);
+    b.spacing          = stress.spacing;
+    b.time_step        = stress.time_step;
+    b.round_off        = stress.round_off;
+    b.band             = stress.sum();
+    b.axial_force      = parts_of(&BandRun::peak_axial).sum();
+    b.side_force       = parts_of(&BandRun::peak_side).sum();
+
+    std::vector<std::string> parts;
+    if (spacing_run >= 0)
+      parts.push_back("Δx " + number(run.fluid.particle_spacing * 1e3) + " vs " +
+                      number(b.runs[spacing_run].spacing * 1e3) + " mm: " +
+                      number(100 * b.spacing) + " %");
+    if (step_run >= 0)
+      parts.push_back("Δt_mbd " + number(run.coupling.multibody_time_step * 1e3) + " vs " +
+                      number(b.runs[step_run].time_step * 1e3) + " ms at Δx " +
+                      number(b.runs[step_run].spacing * 1e3) + " mm: " +
+                      number(100 * b.time_step) + " %");
+    if (!round_off_runs.empty())
+      parts.push_back("largest over " + std::to_string(band.round_off_runs) +
+                      " shifted cell grids: " + number(100 * b.round_off) + " %");
     b.description = "change of the " + statistic.name + ", " + parts.front();
     for (std::size_t k = 1; k < parts.size(); ++k)
       b.description += "; " + parts[k];

@@ -438,7 +438,6 @@ namespace seiche::sph
     const std::vector<RigidBodyState> states = body_states(time);
     placed_states                            = states;
     placed_accelerations                     = body_accelerations(time);
-    tank_acceleration                        = tank_acceleration_of(placed_accelerations);
     const std::size_t n                      = rho.size();
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
@@ -723,7 +722,7 @@ namespace seiche::sph
     {
       mdbc_wall_densities(pos, rho, m, body_of, wall_slot, placed_states, placed_accelerations);
       mirror(pos, vel, rho, m, body_of);
-      pair_loop(tank_acceleration, false);
+      pair_loop(tank_acceleration_of(placed_accelerations), false);
     }
     collect_rates(team);
   }
@@ -1288,7 +1287,6 @@ namespace seiche::sph
     max_speed         = std::sqrt(speed2_max);
     t                 = t_end;
     dt_last           = dt;
-    tank_acceleration = acc_end;
     ++steps;
     if (sorted)
       {

@@ -309,11 +309,8 @@ namespace seiche::sph
 
     /// The bodies' states at the latest placement of their wall particles.
     std::vector<RigidBodyState> placed_states;
-    /// The bodies' accelerations at that time.
+    /// The bodies' accelerations at that time (body 0's is the tank's, the fluid's frame).
     std::vector<RigidBodyAcceleration> placed_accelerations;
-
-    /// Acceleration of body 0, the tank, at the time of the latest place_walls (m/s², world).
-    Eigen::Vector3d tank_acceleration = Eigen::Vector3d::Zero();
 
     ExcludedParticles excluded;
     double            initial_fluid_mass = 0;
