@@ -175,6 +175,38 @@ TEST(PlatformFluidScene, UncertaintyBandFromIndependentRunsJudgesItsUpperEdge)
   std::cout << "peak " << peak << " Pa; band " << band << " (Δx " << band_spacing << ", Δt_mbd "
             << band_step << ", round-off " << band_round_off << "); safety " << safety << " → "
             << safety_band << std::endl;
+
+  // `Band time step spacing = companion` (the 3-D scene's choice, the cheaper pair): the Δt_mbd
+  // companion runs at the Δx companion's spacing and its change, of the stress and of each
+  // cell force, is taken against the Δx companion, not against this run.
+  const nlohmann::json coarse_long_run =
+    run("coarse_long_step", with({{"Particle spacing", "0.024"}, {"Multibody time step", "2e-3"},
+                                  {"Exchange interval", "2e-3"}, {"Probe interval", "2e-3"}}));
+  const auto pair_change = [&](const std::string &key) {
+    const double f = plain_run[key], c = coarse_run[key], cl = coarse_long_run[key];
+    return std::abs(c - f) / f + std::abs(cl - c) / c;
+  };
+  const auto k = run("band_at_companion", {{"Band spacing ratio", "1.5"},
+                                           {"Band time step ratio", "2"},
+                                           {"Band time step spacing", "companion"},
+                                           {"Band round-off runs", "0"}});
+  ASSERT_EQ(k["band_runs"].size(), 3u) << k["band_runs"];
+  const auto &companion_step_run = k["band_runs"][2];
+  EXPECT_DOUBLE_EQ(companion_step_run["particle_spacing_m"].get<double>(), 0.024);
+  EXPECT_DOUBLE_EQ(companion_step_run["multibody_time_step_s"].get<double>(), 2e-3);
+  const double coarse_longer = coarse_long_run["peak_von_mises_fluid_Pa"];
+  EXPECT_NEAR(companion_step_run["peak_von_mises_Pa"].get<double>() / coarse_longer, 1., tol);
+  const double step_at_companion = std::abs(coarse_longer - coarse) / coarse;
+  EXPECT_GT(std::abs(step_at_companion - band_step), 1e-4)
+    << "the two references must differ for the check to tell them apart";
+  EXPECT_NEAR(k["band_change_time_step"].get<double>(), step_at_companion, 1e-6 * band);
+  EXPECT_NEAR(k["uncertainty_band"].get<double>(), band_spacing + step_at_companion, 1e-6 * band);
+  for (const std::string force : {"axial", "side"})
+    {
+      const std::string key    = "peak_" + force + "_force_N";
+      const double      band_f = pair_change(key);
+      EXPECT_NEAR(k["band_" + force + "_force"].get<double>(), band_f, 1e-6 * band_f) << force;
+    }
 }
 
 // The platform's motion as sines with a phase and without the ramp, or as a table, and the
