@@ -21,10 +21,12 @@ from run_benchmark import benchmark_settings, run_case, scene_arguments
 # Box of the tank frame that holds the tank and its walls at every sway position (A = 0.087 m).
 DOMAIN = (-0.75, -0.25, -0.2, 0.75, 0.25, 0.75)
 # The raw extreme, and the statistics a verdict may judge instead (per-period mean, raw and
-# low-passed below the first rig mode; the Gumbel return level for the run's duration).
+# low-passed below the first rig mode; the Gumbel return level for the run's duration), and the
+# cells' peak axial and side forces, which the ratings judge.
 FIGURES = ["peak_mean_F1_F3_N", "filtered_mean_F1_F3_amplitude_N", "P1_peak_Pa",
            "peak_von_mises_Pa", "period_peak_mean_fluid_Pa",
-           "period_peak_mean_low_passed_fluid_Pa", "design_stress_Pa"]
+           "period_peak_mean_low_passed_fluid_Pa", "design_stress_Pa", "peak_axial_force_N",
+           "peak_side_force_N"]
 
 
 def main():

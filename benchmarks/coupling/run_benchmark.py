@@ -75,6 +75,8 @@ def run_case(a, base, name, series, changes):
             "period_peak_mean_fluid_Pa": s.get("period_peak_mean_fluid_Pa", float("nan")),
             "period_peak_mean_low_passed_fluid_Pa":
                 s.get("period_peak_mean_low_passed_fluid_Pa", float("nan")),
+            "peak_axial_force_N": s.get("peak_axial_force_N", float("nan")),
+            "peak_side_force_N": s.get("peak_side_force_N", float("nan")),
             "fluid_wall_time_s": s["fluid_wall_time_s"], "n_particles": s["n_particles"],
             "load_average": f"{load:.1f}"}
 
