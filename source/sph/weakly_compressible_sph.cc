@@ -1181,12 +1181,15 @@ namespace seiche::sph
             }
           else
             {
-              rho[i] = std::max(r, rho_wall_min);
+              // mDBC walls keep through the half step the pressure their ghosts gave at t: the
+              // correction is made once per step, for the predictor's rates, as DualSPHysics
+              // does unless told otherwise (its MdbcCorrector, off by default); it costs as
+              // much as the pair loop (benchmarks/sph/README.md, "mDBC once per step").
+              rho[i] = prm.wall_boundary == WallBoundary::mdbc ? rho0[i] : std::max(r, rho_wall_min);
               if (moved_half[body_of[i]])
                 place_wall_particle(i, half);
             }
         }
-      mdbc_wall_densities(pos, rho, m, body_of, wall_slot, half, body_acc_half);
       mirror(pos, vel, rho, m, body_of);
       pair_loop(acc_half, true);
       if (prm.wall_boundary == WallBoundary::mdbc)
