@@ -1103,10 +1103,9 @@ namespace seiche::sph
       bodies[b].record_wrench(w[b], dt);
   }
 
-  // One step in one parallel region with eight barriers (eleven with mDBC), when no guard
+  // One step in one parallel region with eight barriers (ten with mDBC), when no guard
   // fires (else the step ends with the serial exclusion, the sort and the evaluation):
-  //   predictor, walls at t + dt/2                                   (static)      | barrier
-  //   mDBC only: wall densities from the ghost nodes                 (static)      | barrier
+  //   predictor, walls at t + dt/2 (mDBC walls keep their densities) (static)      | barrier
   //   mirrors                                                        (static)      | barrier
   //   rates at t + dt/2                                              (guided)      | barrier
   //   mDBC only: penetration control                                 (static)      | barrier
