@@ -46,7 +46,7 @@ namespace
 
   struct Options
   {
-    FluidParameters prm;
+    FluidParameters prm = FluidParameters::dbc_set();
     double          c0_factor = 10.;
     std::string     series;
   };

@@ -62,7 +62,7 @@ int main(int argc, char **argv)
 
   {
     const double    a = martin_moyce_column_width, g = seiche::physical_constants::gravity;
-    FluidParameters prm;
+    FluidParameters prm = FluidParameters::dbc_set();
     prm.particle_spacing = a / 40.;
     prm.speed_of_sound   = 10. * std::sqrt(g * 2. * a);
     RectangularTank tank;
@@ -81,7 +81,7 @@ int main(int argc, char **argv)
   }
   {
     const double    depth = 0.2, rho0 = 1000., g = seiche::physical_constants::gravity;
-    FluidParameters prm;
+    FluidParameters prm = FluidParameters::dbc_set();
     prm.particle_spacing  = 0.01;
     prm.speed_of_sound    = 10. * std::sqrt(g * depth);
     prm.density_diffusion = DensityDiffusion::fourtakas;

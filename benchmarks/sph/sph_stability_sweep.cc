@@ -74,7 +74,7 @@ int main(int argc, char **argv)
   dam.length = 6. * a;
   dam.height = 2. * a;
   const auto column = [&](const Eigen::Vector2d &p) { return p[0] < -3. * a + a && p[1] < a; };
-  FluidParameters base;
+  FluidParameters base = FluidParameters::dbc_set();
   base.particle_spacing = a / 20.;
   base.speed_of_sound   = 10. * std::sqrt(g * a);
   const double t_dam    = 3.33 * std::sqrt(a / (2. * g));
@@ -110,7 +110,7 @@ int main(int argc, char **argv)
     }
   // case 4: resonant sway of the reference tank, coarse.
   {
-    FluidParameters prm;
+    FluidParameters prm = FluidParameters::dbc_set();
     prm.particle_spacing = 0.01;
     prm.speed_of_sound   = 10. * std::sqrt(g * 0.40125);
     RectangularTank      tank;

@@ -56,7 +56,7 @@ namespace
   std::unique_ptr<WeaklyCompressibleSPH<2>> make_dam_break(const double per_side)
   {
     const double    a = 0.05715;
-    FluidParameters prm;
+    FluidParameters prm = FluidParameters::dbc_set();
     prm.cells_per_support = cells_per_support;
     prm.particle_spacing = a / per_side;
     prm.speed_of_sound   = 10. * std::sqrt(seiche::physical_constants::gravity * a);
@@ -71,7 +71,7 @@ namespace
 
   std::unique_ptr<WeaklyCompressibleSPH<3>> make_sloshing_tank(const double dx)
   {
-    FluidParameters prm;
+    FluidParameters prm = FluidParameters::dbc_set();
     prm.cells_per_support = cells_per_support;
     prm.smoothing_length_coefficient = tank_coefh;
     prm.particle_spacing = dx;

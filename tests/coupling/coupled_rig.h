@@ -34,7 +34,7 @@ namespace seiche::testing
       body         = std::make_unique<coupling::CoupledBody>(
         rig->tank().marker_at_world(Eigen::Vector3d::Zero()), rig->tank_load());
 
-      sph::FluidParameters fp;
+      sph::FluidParameters fp = sph::FluidParameters::dbc_set();
       fp.particle_spacing = particle_spacing;
       fp.speed_of_sound   = 10 * std::sqrt(physical_constants::gravity * depth);
       fp.breadth          = breadth;

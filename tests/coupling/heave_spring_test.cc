@@ -60,7 +60,7 @@ namespace
     mbd::GeneralizedAlphaIntegrator integrator(system, is);
     const coupling::CoupledBody     body(tank.marker_at_world({0, 0, 0}), load);
 
-    sph::FluidParameters fp;
+    sph::FluidParameters fp = sph::FluidParameters::dbc_set();
     fp.particle_spacing = 0.01;
     fp.speed_of_sound   = 20;
     fp.breadth          = breadth;

@@ -47,7 +47,7 @@ namespace
   TankAverages run_tank(const double a, const WallBoundary wall = WallBoundary::dbc)
   {
     const double    end_time = 0.6, average_from = 0.3;
-    FluidParameters prm;
+    FluidParameters prm = FluidParameters::dbc_set();
     prm.particle_spacing  = dx;
     prm.speed_of_sound    = 10. * std::sqrt(g * tilted_surface(-0.5 * length, depth, 0.3 * g));
     prm.density_diffusion = DensityDiffusion::fourtakas;

@@ -31,12 +31,12 @@ namespace seiche::sph::test_support
     double         simulated_time = 0, wall_time = 0; ///< s; the wall time of the time loop
   };
 
-  /// The fluid of the case: Δx = a / particles_per_width, c0 = 10 √(g 2a), the library's
-  /// defaults otherwise.
+  /// The fluid of the case: Δx = a / particles_per_width, c0 = 10 √(g 2a), the DBC set
+  /// otherwise (the table of benchmarks/sph/README.md, "Dam break").
   inline FluidParameters martin_moyce_fluid(const double particles_per_width)
   {
     const double    a = martin_moyce_column_width, g = physical_constants::gravity;
-    FluidParameters prm;
+    FluidParameters prm = FluidParameters::dbc_set();
     prm.particle_spacing = a / particles_per_width;
     prm.speed_of_sound   = 10. * std::sqrt(g * 2. * a);
     return prm;

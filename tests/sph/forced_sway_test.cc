@@ -5,17 +5,15 @@
 // tank is the forcing harmonic, of amplitude m A ω² [1 + Σ_{n odd} (m_n/m) ω²/(ω_n² − ω²)],
 // plus the free sloshing the start leaves, at the natural frequencies (mode 1 at ω1, mode 3 at
 // ω3 = 1.83 ω1), weakly damped. A least-squares fit of that form, the free mode's frequency
-// fitted. Targets: the forcing harmonic within 5 % of theory, the free mode-1 frequency within
-// 1.5 % of ω1. Not met at Δx = 8 mm with the default parameters: the free mode comes out
-// 5.6 % high (its surface moves a few millimetres, below Δx, the regime where the free-sloshing
-// period runs short, benchmarks/sph/README.md), and the forcing harmonic 8.6 % low, which is
-// what the modal sum gives with that detuned ω1 (within 1 %). So the test checks: the forcing
-// harmonic within 5 % of the modal sum with the fitted ω1 (the linear response is that of the
-// code's own first mode), and ω1 within 7 % and the forcing harmonic within 12 % of linear
-// theory, bounds set by that known bias. With the mDBC walls (FluidParameters::WallBoundary::
-// mdbc), h/Δx = 1.70 and no artificial viscosity, the walls' part of the bias goes (the free
-// period within 1 %, benchmarks/sph/README.md), and the second test holds the targets
-// themselves.
+// fitted. Targets, held by the library's defaults (mDBC walls, h/Δx = 1.70, no artificial
+// viscosity): the forcing harmonic within 5 % of theory, the free mode-1 frequency within
+// 1.5 % of ω1. The DBC set (FluidParameters::dbc_set(), the coupled scenes' walls) misses
+// them at Δx = 8 mm: the free mode comes out 5.6 % high (its surface moves a few millimetres,
+// below Δx, the regime where the free-sloshing period runs short, benchmarks/sph/README.md),
+// and the forcing harmonic 8.6 % low, which is what the modal sum gives with that detuned ω1
+// (within 1 %). So its test checks: the forcing harmonic within 5 % of the modal sum with the
+// fitted ω1 (the linear response is that of the code's own first mode), and ω1 within 7 % and
+// the forcing harmonic within 12 % of linear theory, bounds set by that known bias.
 #include <seiche/base/physical_constants.h>
 #include <seiche/sph/linear_sloshing.h>
 #include <seiche/sph/oscillation_fit.h>
@@ -74,21 +72,19 @@ namespace
   }
 } // namespace
 
-TEST(ForcedSway, ForcingHarmonicAndFreeModeAgainstLinearTheory)
+TEST(ForcedSway, DefaultsMeetLinearTheory)
 {
-  const ForcedSwayResult r = forced_sway(test_support::reference_tank_fluid(0.008), "DBC");
+  const ForcedSwayResult r = forced_sway(test_support::reference_tank_fluid(0.008, FluidParameters()),
+                                         "defaults (mDBC, h/dx 1.70, alpha 0)");
+  EXPECT_NEAR(r.harmonic, r.linear, 0.05 * r.linear);
+  EXPECT_NEAR(r.omega, r.omega_linear, 0.015 * r.omega_linear);
+}
+
+TEST(ForcedSway, DbcSetCarriesTheKnownPeriodBias)
+{
+  const ForcedSwayResult r =
+    forced_sway(test_support::reference_tank_fluid(0.008, FluidParameters::dbc_set()), "DBC set");
   EXPECT_NEAR(r.harmonic, r.detuned, 0.05 * r.detuned);
   EXPECT_NEAR(r.harmonic, r.linear, 0.12 * r.linear);
   EXPECT_NEAR(r.omega, r.omega_linear, 0.07 * r.omega_linear);
-}
-
-TEST(ForcedSway, ModifiedWallsMeetLinearTheory)
-{
-  FluidParameters prm              = test_support::reference_tank_fluid(0.008);
-  prm.wall_boundary                = WallBoundary::mdbc;
-  prm.smoothing_length_coefficient = 1.2;
-  prm.alpha                        = 0.;
-  const ForcedSwayResult r         = forced_sway(prm, "mDBC, h/dx 1.70, alpha 0");
-  EXPECT_NEAR(r.harmonic, r.linear, 0.05 * r.linear);
-  EXPECT_NEAR(r.omega, r.omega_linear, 0.015 * r.omega_linear);
 }

@@ -17,7 +17,7 @@ namespace
 
   std::unique_ptr<WeaklyCompressibleSPH<2>> still_water(const double dx)
   {
-    FluidParameters prm;
+    FluidParameters prm = FluidParameters::dbc_set();
     prm.particle_spacing = dx;
     prm.speed_of_sound   = 10. * std::sqrt(g * depth);
     prm.density_diffusion = DensityDiffusion::fourtakas;

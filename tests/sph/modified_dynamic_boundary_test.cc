@@ -38,7 +38,7 @@ namespace
                       const double end)
   {
     using Point = Eigen::Matrix<double, dim, 1>;
-    FluidParameters prm;
+    FluidParameters prm = FluidParameters::dbc_set();
     prm.particle_spacing = dx;
     prm.speed_of_sound   = 10. * std::sqrt(g * depth);
     prm.wall_boundary    = wall;
@@ -143,7 +143,7 @@ TEST(ModifiedDynamicBoundary, HydrostaticStart3d)
 // reaction 0.94 and 1.5.
 TEST(ModifiedDynamicBoundary, FluidAndWallsExchangeMomentumThroughAnImpact)
 {
-  FluidParameters prm;
+  FluidParameters prm = FluidParameters::dbc_set();
   prm.particle_spacing = dx;
   prm.speed_of_sound   = 10. * std::sqrt(g * (depth + 0.1));
   prm.wall_boundary    = WallBoundary::mdbc;

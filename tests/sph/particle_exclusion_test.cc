@@ -15,7 +15,7 @@ namespace
   // Coarse water, Δx = 2 cm, with the given exclusion limit.
   FluidParameters coarse_parameters(const double limit)
   {
-    FluidParameters prm;
+    FluidParameters prm = FluidParameters::dbc_set();
     prm.particle_spacing      = 0.02;
     prm.speed_of_sound        = 10.;
     prm.max_excluded_fraction = limit;

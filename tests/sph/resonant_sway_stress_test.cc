@@ -29,7 +29,7 @@ namespace
 
   FluidParameters reference_fluid(const double dx)
   {
-    FluidParameters prm;
+    FluidParameters prm = FluidParameters::dbc_set();
     prm.particle_spacing      = dx;
     prm.speed_of_sound        = 10. * std::sqrt(g * d);
     prm.breadth               = B;

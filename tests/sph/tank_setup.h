@@ -25,10 +25,11 @@ namespace seiche::sph::test_support
     return tank;
   }
 
-  /// Water in the reference tank's 2-D slice at spacing dx, c0 = 10 √(g d).
-  inline FluidParameters reference_tank_fluid(const double dx)
+  /// Water in the reference tank's 2-D slice at spacing dx, c0 = 10 √(g d), the rest from
+  /// `prm` (the DBC set unless given).
+  inline FluidParameters reference_tank_fluid(const double    dx,
+                                              FluidParameters prm = FluidParameters::dbc_set())
   {
-    FluidParameters prm;
     prm.particle_spacing = dx;
     prm.speed_of_sound   = 10. * std::sqrt(physical_constants::gravity * reference_depth);
     prm.breadth          = reference_breadth;

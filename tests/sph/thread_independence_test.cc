@@ -29,7 +29,7 @@ namespace
   {
     omp_set_num_threads(threads);
     const double    g = seiche::physical_constants::gravity;
-    FluidParameters prm;
+    FluidParameters prm = FluidParameters::dbc_set();
     prm.particle_spacing = 0.004;
     prm.speed_of_sound   = 10. * std::sqrt(g * 0.2);
     prm.wall_boundary     = wall;

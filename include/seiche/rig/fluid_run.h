@@ -44,7 +44,8 @@ namespace seiche::rig
     coupling::CouplingSettings coupling;
     sph::RectangularTank       tank;
     double                     fill_ratio = 0.75;
-    sph::FluidParameters       fluid;
+    /// DBC by default, the platform scenes' walls (benchmarks/coupling/README.md).
+    sph::FluidParameters       fluid = sph::FluidParameters::dbc_set();
     ProbeLayout                probes;
     Eigen::AlignedBox3d        domain; ///< world box the particles stay in
 

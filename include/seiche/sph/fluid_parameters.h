@@ -49,22 +49,27 @@ namespace seiche::sph
   /// A note for a run whose Mach number exceeds max_mach_number, or empty.
   std::string mach_number_warning(double max_fluid_speed, double speed_of_sound);
 
+  /// The defaults are the accurate 2-D set: mDBC walls, h = 1.2 √2 Δx = 1.70 Δx and no
+  /// artificial viscosity. With them the free-sloshing period is within 1 % of linear theory
+  /// at a0/Δx ≥ 2, and a small forced sway's free mode within 1.5 % and forcing harmonic
+  /// within 5 % at Δx = 8 mm (benchmarks/sph/README.md, "The defaults"). dbc_set() gives
+  /// the classic set, which the coupled and 3-D scenes keep.
   struct FluidParameters
   {
     double particle_spacing = 0.004; ///< Δx (m)
     /// h = coefh √dim Δx (DualSPHysics convention); kernel support 2h.
-    double smoothing_length_coefficient = 1.0;
+    double smoothing_length_coefficient = 1.2;
     KernelType kernel = KernelType::wendland;
 
     double reference_density = 1000.; ///< ρ0 (kg/m³)
     double speed_of_sound    = 20.;   ///< c0 (m/s)
     double gamma             = 7.;
 
-    WallBoundary wall_boundary = WallBoundary::dbc;
+    WallBoundary wall_boundary = WallBoundary::mdbc;
 
     DensityDiffusion density_diffusion = DensityDiffusion::fourtakas;
     double           delta             = 0.1;  ///< δ of the density diffusion term
-    double           alpha             = 0.01; ///< Monaghan artificial viscosity α
+    double           alpha             = 0.;   ///< Monaghan artificial viscosity α
 
     Eigen::Vector3d gravity = Eigen::Vector3d(0., 0., -physical_constants::gravity); ///< world, z up (m/s²)
 
@@ -113,5 +118,19 @@ namespace seiche::sph
     }
 
     void validate() const;
+
+    /// The classic set, DualSPHysics' defaults: DBC walls (Crespo et al. 2007), h = √dim Δx,
+    /// α = 0.01. The accurate set takes about 1.5× its run time (2-D forced sway, Δx = 8 mm);
+    /// in the coupled 2-D scene at 8 mm its judged impact stress is the nearer to the 4 mm
+    /// runs'; its free-sloshing period is short by 1.6–7 % (benchmarks/sph/README.md;
+    /// benchmarks/coupling/README.md).
+    static FluidParameters dbc_set()
+    {
+      FluidParameters p;
+      p.wall_boundary                = WallBoundary::dbc;
+      p.smoothing_length_coefficient = 1.0;
+      p.alpha                        = 0.01;
+      return p;
+    }
   };
 } // namespace seiche::sph

@@ -92,7 +92,9 @@ namespace seiche::app
       sph_scene::declare_probe_lists(prm);
       prm.leave_subsection();
 
-      sph_scene::declare_fluid_parameters(prm);
+      // DBC: at 8 mm its judged impact stress lies 4 % below its 4 mm run, mDBC's 12 % above
+      // its own, at 0.65× the fluid time (benchmarks/coupling/README.md).
+      sph_scene::declare_fluid_parameters(prm, sph::FluidParameters::dbc_set());
       sph_scene::declare_output_parameters(prm);
       prm.enter_subsection("Output");
       prm.declare_entry("Rig VTU interval", "0.05", Double(0), "Rig snapshots every ... s (0: none).");

@@ -52,7 +52,7 @@ namespace seiche::app
                           "Distance of the sensors' faces inside the fluid from their wall, in "
                           "smoothing lengths h (the DBC gap, doc/validation.md §2).");
         prm.leave_subsection();
-        sph_scene::declare_fluid_parameters(prm);
+        sph_scene::declare_fluid_parameters(prm, sph::FluidParameters());
         sph_scene::declare_output_parameters(prm);
       }
 

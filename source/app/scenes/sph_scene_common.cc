@@ -34,12 +34,20 @@ namespace seiche::app::sph_scene
     throw ParameterError(entry, expected, got);
   }
 
-  void declare_fluid_parameters(dealii::ParameterHandler &prm)
+  void declare_fluid_parameters(dealii::ParameterHandler &prm,
+                                const sph::FluidParameters &defaults)
   {
+    const bool dbc      = defaults.wall_boundary == sph::WallBoundary::dbc;
+    const auto shortest = [](const double x) {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    };
     prm.enter_subsection("Fluid");
     prm.declare_entry("Particle spacing", "0.004", Double(),
                       "Initial particle spacing dx (m): the resolution.");
-    prm.declare_entry("Smoothing length coefficient", "1.0", Double(),
+    prm.declare_entry("Smoothing length coefficient",
+                      shortest(defaults.smoothing_length_coefficient), Double(),
                       "h = coefficient * sqrt(dim) * dx (DualSPHysics coefh).");
     prm.declare_entry("Kernel", "wendland", Selection("wendland|cubic spline"),
                       "Wendland quintic C2 (the paper's) or the cubic spline.");
@@ -54,17 +62,19 @@ namespace seiche::app::sph_scene
     prm.declare_entry("Density diffusion", "fourtakas", Selection("fourtakas|molteni|none"),
                       "delta-SPH term of the continuity equation: Fourtakas (keeps "
                       "hydrostatics), Molteni-Colagrossi (paper eq. 5) or none.");
-    prm.declare_entry("Wall boundary", "DBC", Selection("DBC|mDBC"),
+    prm.declare_entry("Wall boundary", dbc ? "DBC" : "mDBC", Selection("DBC|mDBC"),
                       "Density of the wall particles: DBC (Crespo et al. 2007, the continuity "
                       "equation; the fluid keeps a gap of about 1.5 h from the walls) or mDBC "
                       "(English et al. 2022: the pressure of a ghost node mirrored into the "
                       "fluid, first-order kernel-corrected, continued into the wall by the body "
                       "force, with the fluid's approach to the wall reflected; the gap closes to "
-                      "about dx/2). The accurate choice in 2-D: mDBC with Smoothing length "
-                      "coefficient 1.2 and Artificial viscosity 0 (free-sloshing period within "
-                      "1 %).");
+                      "about dx/2). The accurate set, the 2-D fluid scenes' default: mDBC with "
+                      "Smoothing length coefficient 1.2 and Artificial viscosity 0 "
+                      "(free-sloshing period within 1 %). The coupled and 3-D scenes default "
+                      "to DBC, 1.0 and 0.01 (benchmarks/sph/README.md, The defaults).");
     prm.declare_entry("Delta", "0.1", Double(), "delta of the density diffusion term.");
-    prm.declare_entry("Artificial viscosity", "0.01", Double(), "Monaghan's alpha.");
+    prm.declare_entry("Artificial viscosity", shortest(defaults.alpha), Double(),
+                      "Monaghan's alpha.");
     prm.declare_entry("CFL", "0.2", Double(),
                       "dt = CFL * min(sqrt(h/|a|max), h/(c_max + h nu_max)).");
     prm.declare_entry("Particle shifting", "none", Selection("none|fickian"),

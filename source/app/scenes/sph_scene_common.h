@@ -21,8 +21,10 @@
 namespace seiche::app::sph_scene
 {
   /// Subsection `Fluid`: resolution, kernel, equation of state, diffusion, viscosity, time
-  /// step and stability guards.
-  void declare_fluid_parameters(dealii::ParameterHandler &prm);
+  /// step and stability guards; the walls, smoothing length and viscosity default to those
+  /// of `defaults` (the accurate set or sph::FluidParameters::dbc_set()).
+  void declare_fluid_parameters(dealii::ParameterHandler &prm,
+                                const sph::FluidParameters &defaults);
 
   /// Reads `Fluid`; `Speed of sound = auto` gives c0 = coefficient × √(g depth), `auto flow`
   /// c0 = max(coefficient × √(g depth), 10 expected_speed) (Monaghan 1994: c0 ≥ 10 max|v|).
