@@ -10,7 +10,7 @@
 // 1.5 % of ω1. The DBC set (FluidParameters::dbc_set(), the coupled scenes' walls) misses
 // them at Δx = 8 mm: the free mode comes out 5.6 % high (its surface moves a few millimetres,
 // below Δx, the regime where the free-sloshing period runs short, benchmarks/sph/README.md),
-// and the forcing harmonic 8.6 % low, which is what the modal sum gives with that detuned ω1
+// and the forcing harmonic 8.5 % low, which is what the modal sum gives with that detuned ω1
 // (within 1 %). So its test checks: the forcing harmonic within 5 % of the modal sum with the
 // fitted ω1 (the linear response is that of the code's own first mode), and ω1 within 7 % and
 // the forcing harmonic within 12 % of linear theory, bounds set by that known bias.
