@@ -12,7 +12,7 @@ exists at resonance: differences are stated against the finest spacing run.
 A completed run already in OUTPUT_DIR/dx_DX is reused. With --until T nothing is run: the series
 the runs have written so far (a run stopped before its end, too long for the session) are
 compared over the common window t <= T, the filters applied to that window. Each --fluid sets
-an entry of the .prm's Fluid subsection (e.g. --fluid "Wall boundary=mDBC"), in every run.
+an entry of the .prm's Fluid subsection (e.g. --fluid "Wall boundary=DBC"), in every run.
 Writes OUTPUT_DIR/sloshing_convergence.csv (with --until: sloshing_window_T.csv) and prints a
 Markdown table."""
 import csv, json, os, re, subprocess, sys

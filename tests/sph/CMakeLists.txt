@@ -13,7 +13,8 @@ seiche_add_test(NAME sph_dam_break_fine SOURCES dam_break_fine_test.cc LIBRARIES
 seiche_add_test(NAME sph_sloshing SOURCES sloshing_test.cc LIBRARIES seiche_sph
   LABELS validation TIMEOUT 3600)
 if(TARGET seiche)
-  seiche_add_test(NAME sph_scenes SOURCES scenes_test.cc LIBRARIES seiche_io TIMEOUT 600)
+  seiche_add_test(NAME sph_scenes SOURCES scenes_test.cc LIBRARIES seiche_io seiche_sph
+    TIMEOUT 600)
 endif()
 seiche_add_test(NAME sph_resonant_sway_stress SOURCES resonant_sway_stress_test.cc
   LIBRARIES seiche_sph LABELS stress TIMEOUT 7200)

@@ -38,6 +38,7 @@ namespace
                       const double end)
   {
     using Point = Eigen::Matrix<double, dim, 1>;
+    // Only the walls differ between the runs: h and α of the DBC set for both.
     FluidParameters prm = FluidParameters::dbc_set();
     prm.particle_spacing = dx;
     prm.speed_of_sound   = 10. * std::sqrt(g * depth);
@@ -143,7 +144,7 @@ TEST(ModifiedDynamicBoundary, HydrostaticStart3d)
 // reaction 0.94 and 1.5.
 TEST(ModifiedDynamicBoundary, FluidAndWallsExchangeMomentumThroughAnImpact)
 {
-  FluidParameters prm = FluidParameters::dbc_set();
+  FluidParameters prm = FluidParameters::dbc_set(); // mDBC walls with the DBC set's h and α
   prm.particle_spacing = dx;
   prm.speed_of_sound   = 10. * std::sqrt(g * (depth + 0.1));
   prm.wall_boundary    = WallBoundary::mdbc;

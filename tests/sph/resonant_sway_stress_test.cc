@@ -4,10 +4,11 @@
 // collapse, excluded particles below the limit); the fluid mass in the run plus the excluded mass
 // is the initial mass (exclusions accounted for); no fluid particle penetrates a wall: the guard
 // excludes none for it, and none is found beyond a wall at any sample (checked independently of the
-// guard, in the tank frame); the fluid speed stays bounded by an energy argument. The same checks
-// hold the mDBC walls (FluidParameters::WallBoundary::mdbc, with the accurate settings h/Δx = 1.70
-// and no artificial viscosity) through the 5 resonant periods of the main case at Δx = 10 mm:
-// their roof impacts are where the fluid used to pass the walls (benchmarks/sph/README.md).
+// guard, in the tank frame); the fluid speed stays bounded by an energy argument. The 100 periods
+// run the DBC set (FluidParameters::dbc_set(), the platform scenes' walls). The same checks hold
+// the library's defaults (mDBC walls, h/Δx = 1.70, no artificial viscosity) through the 5
+// resonant periods of the main case at Δx = 10 mm: their roof impacts are where the fluid used
+// to pass the walls (benchmarks/sph/README.md).
 // SEICHE_STRESS_PERIODS=n runs n periods instead of 100 (a quick look; the test as registered runs
 // 100).
 #include <seiche/base/physical_constants.h>
@@ -27,9 +28,8 @@ namespace
   constexpr double L = 0.874, H = 0.535, d = 0.75 * 0.535, B = 0.07, g = seiche::physical_constants::gravity;
   constexpr double A = 0.087, T = 1.12, t0 = 1.;
 
-  FluidParameters reference_fluid(const double dx)
+  FluidParameters reference_fluid(const double dx, FluidParameters prm)
   {
-    FluidParameters prm = FluidParameters::dbc_set();
     prm.particle_spacing      = dx;
     prm.speed_of_sound        = 10. * std::sqrt(g * d);
     prm.breadth               = B;
@@ -91,14 +91,10 @@ TEST(ResonantSwayStress, HundredPeriodsCoarse)
   const int periods = std::getenv("SEICHE_STRESS_PERIODS") ?
                         std::atoi(std::getenv("SEICHE_STRESS_PERIODS")) :
                         100;
-  run_resonant_sway(reference_fluid(0.02), periods);
+  run_resonant_sway(reference_fluid(0.02, FluidParameters::dbc_set()), periods);
 }
 
 TEST(ResonantSwayStress, ModifiedWallsThroughTheImpacts)
 {
-  FluidParameters prm              = reference_fluid(0.01);
-  prm.wall_boundary                = WallBoundary::mdbc;
-  prm.smoothing_length_coefficient = 1.2;
-  prm.alpha                        = 0.;
-  run_resonant_sway(prm, 5);
+  run_resonant_sway(reference_fluid(0.01, FluidParameters()), 5);
 }

@@ -1,8 +1,10 @@
 // The SPH scenes through the `seiche` executable: bad input is refused before any work with
-// a message naming the parameter; tiny runs write the contracted files and summary keys.
+// a message naming the parameter; tiny runs write the contracted files and summary keys; each
+// fluid scene declares the wall set README.md gives it.
 #include <seiche/base/physical_constants.h>
 #include <seiche/io/csv_writer.h>
 #include <seiche/io/summary_json.h>
+#include <seiche/sph/fluid_parameters.h>
 
 #include <gtest/gtest.h>
 
@@ -10,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -178,9 +181,10 @@ TEST_F(SphScenes, DamBreakAnd3DSloshingRun)
   EXPECT_DOUBLE_EQ(summary["column_width_m"].get<double>(), 0.05715);
   EXPECT_DOUBLE_EQ(summary["column_height_m"].get<double>(), 2. * 0.05715);
   // At t = 0 the front is the column's width: the fluid fraction of the lattice falls to 1/2
-  // at its edge, within a quarter of the kernel support 2h = 2√2 Δx.
+  // at its edge, within a quarter of the kernel support 2h (the scene's default
+  // h = 1.2 √2 Δx).
   const auto front = seiche::io::read_csv(dam / "front.csv");
-  EXPECT_NEAR(front.rows.front()[1], 0.05715, 0.5 * std::sqrt(2.) * 0.005);
+  EXPECT_NEAR(front.rows.front()[1], 0.05715, 0.5 * 1.2 * std::sqrt(2.) * 0.005);
   // The table's first time T = 0.41 is t = 0.41 √(a/2g) = 0.0221 s, inside the 0.025 s run:
   // one point compared.
   EXPECT_EQ(summary["martin_moyce"]["points_compared"].get<int>(), 1);
@@ -204,7 +208,7 @@ TEST_F(SphScenes, DamBreakAnd3DSloshingRun)
 TEST_F(SphScenes, DamBreakWallPressureSensors)
 {
   const double   a = 0.05715, H = 2. * a, rho_g = 1000. * seiche::physical_constants::gravity;
-  const double   dx = 0.005, h = std::sqrt(2.) * dx;
+  const double   dx = 0.005, h = 1.2 * std::sqrt(2.) * dx; // the scene's default h
   const fs::path dam = fs::path("sph_scene_runs") / "dam_break_sensors";
   const Result   r   = run_seiche(
     "set Scene = sph dam break 2d\n"
@@ -283,4 +287,47 @@ TEST_F(SphScenes, MachNumberAndAutoFlowSpeedOfSound)
               1e-9);
   EXPECT_LT(flow_summary["mach_number"].get<double>(), 0.1);
   EXPECT_EQ(rf.output.find("Warning: Mach number"), std::string::npos);
+}
+
+// The accurate set (sph::FluidParameters' defaults) in the 2-D fluid scenes; the DBC set in the
+// platform scenes and the 3-D sloshing scene (README.md, Wall boundary).
+TEST_F(SphScenes, FluidScenesDeclareTheirWallSets)
+{
+  fs::create_directories("sph_scene_runs");
+  const auto printed = [](const std::string &scene) {
+    const fs::path log = fs::path("sph_scene_runs") /
+                         ("print_parameters_" +
+                          std::regex_replace(scene, std::regex("[^a-z0-9]+"), "_") + ".log");
+    const std::string command = std::string(std::getenv("SEICHE_BINARY")) +
+                                " --print-parameters '" + scene + "' > " + log.string() + " 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0) << scene;
+    std::ifstream     in(log);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  const auto declared = [](const std::string &text, const std::string &entry) {
+    std::smatch m;
+    EXPECT_TRUE(std::regex_search(text, m, std::regex("set " + entry + " *= *(\\S+)"))) << entry;
+    return m.size() > 1 ? m[1].str() : std::string("(not declared)");
+  };
+  const auto number = [](const std::string &text) {
+    return !text.empty() && text.find_first_not_of("0123456789.-+e") == std::string::npos ?
+             std::stod(text) :
+             std::nan("");
+  };
+  const auto expect_set = [&](const std::string &scene, const seiche::sph::FluidParameters &set) {
+    const std::string text = printed(scene);
+    EXPECT_EQ(declared(text, "Wall boundary"),
+              set.wall_boundary == seiche::sph::WallBoundary::mdbc ? "mDBC" : "DBC")
+      << scene;
+    EXPECT_DOUBLE_EQ(number(declared(text, "Smoothing length coefficient")),
+                     set.smoothing_length_coefficient)
+      << scene;
+    EXPECT_DOUBLE_EQ(number(declared(text, "Artificial viscosity")), set.alpha) << scene;
+  };
+  for (const char *scene : {"sph dam break 2d", "sph sloshing prescribed 2d"})
+    expect_set(scene, seiche::sph::FluidParameters());
+  for (const char *scene : {"sph sloshing prescribed 3d", "platform, fluid", "platform, fluid 3d"})
+    expect_set(scene, seiche::sph::FluidParameters::dbc_set());
 }

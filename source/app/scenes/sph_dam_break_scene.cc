@@ -50,7 +50,9 @@ namespace seiche::app
                           "the pressure is averaged (0: a point).");
         prm.declare_entry("Sensor inset", "1.5", dealii::Patterns::Double(),
                           "Distance of the sensors' faces inside the fluid from their wall, in "
-                          "smoothing lengths h (the DBC gap, doc/validation.md §2).");
+                          "smoothing lengths h (the DBC gap, doc/validation.md §2; kept with "
+                          "mDBC, whose gap is about dx/2, so that both walls are read at the "
+                          "same points).");
         prm.leave_subsection();
         sph_scene::declare_fluid_parameters(prm, sph::FluidParameters());
         sph_scene::declare_output_parameters(prm);

@@ -67,7 +67,9 @@ namespace seiche::app
                           "P2: on the top wall at this distance from the +x wall (m).");
         prm.declare_entry("Inset", "1.5", Double(),
                           "Distance of the pressure probes inside the fluid from their wall, "
-                          "in smoothing lengths h (the DBC gap).");
+                          "in smoothing lengths h (the DBC gap; kept with mDBC, whose gap is "
+                          "about dx/2, so that both walls are read at the same points, as in "
+                          "the P1 tables of benchmarks/sph/README.md).");
         sph_scene::declare_probe_lists(prm);
         prm.leave_subsection();
         prm.declare_entry("End time", "6.6", Double(), "Simulated time (s).");
