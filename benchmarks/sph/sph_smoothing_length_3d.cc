@@ -16,7 +16,9 @@
 // count per fluid particle (most wall particles are far from the fluid).
 //   sph_smoothing_length_3d [output.csv] [still_water|forced_sway] [dx (m); 0: 8 mm still
 //                           water, 16 mm forced sway] [still-water settle time (s), default 0.5]
-//                           [coefh ...]   (default 1 0.8165 0.7506: h/Δx 1.73, 1.41, 1.30)
+//                           [coefh[:DBC|mDBC[:alpha]] ...]   (default 1 0.8165 0.7506: h/Δx
+//                           1.73, 1.41, 1.30, DBC walls, α 0.01; e.g. 0.98:mDBC:0 for the 2-D
+//                           accurate set's h/Δx 1.70 with the mDBC walls and no viscosity)
 // CSV: case_index 0 still water (error: p/p_exact − 1), 1 forced sway (error: F/F_linear − 1).
 #include <seiche/io/csv_writer.h>
 #include <seiche/sph/openmp_environment.h>
@@ -53,10 +55,44 @@ namespace
     unsigned int  wall_layers = 0;
   };
 
-  FluidParameters fluid(const double dx, const double coefh)
+  /// One variant of the command line: the coefficient, and optionally the walls and α.
+  struct Variant
+  {
+    double       coefh = 1.;
+    WallBoundary wall  = WallBoundary::dbc;
+    double       alpha = FluidParameters::dbc_set().alpha;
+  };
+
+  /// "coefh[:DBC|mDBC[:alpha]]"; false for a malformed one.
+  bool parse_variant(const std::string &text, Variant &v)
+  {
+    try
+      {
+        const auto first = text.find(':');
+        v.coefh          = std::stod(text.substr(0, first));
+        if (first == std::string::npos)
+          return v.coefh > 0.;
+        const auto        second = text.find(':', first + 1);
+        const std::string wall   = text.substr(first + 1, second - first - 1);
+        if (wall != "DBC" && wall != "mDBC")
+          return false;
+        v.wall = wall == "mDBC" ? WallBoundary::mdbc : WallBoundary::dbc;
+        if (second != std::string::npos)
+          v.alpha = std::stod(text.substr(second + 1));
+        return v.coefh > 0. && v.alpha >= 0.;
+      }
+    catch (const std::exception &)
+      {
+        return false;
+      }
+  }
+
+  FluidParameters fluid(const double dx, const Variant &v)
   {
     FluidParameters prm              = test_support::reference_tank_fluid(dx);
-    prm.smoothing_length_coefficient = coefh;
+    prm.smoothing_length_coefficient = v.coefh;
+    prm.wall_boundary                = v.wall;
+    prm.alpha                        = v.alpha;
     return prm;
   }
 
@@ -80,9 +116,9 @@ namespace
     m.wall_layers = wall_layer_count<3>(test_support::reference_tank(), prm);
   }
 
-  Measured still_water(const double dx, const double coefh, const double settle)
+  Measured still_water(const double dx, const Variant &v, const double settle)
   {
-    const FluidParameters prm = fluid(dx, coefh);
+    const FluidParameters prm = fluid(dx, v);
     const auto start = std::chrono::steady_clock::now();
     auto sph = still_tank(prm);
     sph->initialize(0.);
@@ -109,9 +145,9 @@ namespace
     return m;
   }
 
-  Measured forced_sway(const double dx, const double coefh)
+  Measured forced_sway(const double dx, const Variant &v)
   {
-    const FluidParameters prm = fluid(dx, coefh);
+    const FluidParameters prm = fluid(dx, v);
     const auto            start = std::chrono::steady_clock::now();
     const auto f = test_support::forced_sway_force<3>(prm, 0.01, 3., 1.);
     Measured   m;
@@ -137,18 +173,21 @@ int main(int argc, char **argv)
   const std::string which  = argc > 2 ? argv[2] : "still_water";
   double            dx     = argc > 3 ? std::stod(argv[3]) : 0.;
   const double      settle = argc > 4 ? std::stod(argv[4]) : 0.5;
-  std::vector<double> coefhs;
-  for (int k = 5; k < argc; ++k)
-    coefhs.push_back(std::stod(argv[k]));
-  if (coefhs.empty())
-    coefhs = {1., 0.8165, 0.7506};
   bool valid = (which == "still_water" || which == "forced_sway") && dx >= 0. && settle > 0.;
-  for (const double c : coefhs)
-    valid = valid && c > 0.;
+  std::vector<Variant> variants;
+  for (int k = 5; k < argc; ++k)
+    {
+      Variant v;
+      valid = valid && parse_variant(argv[k], v);
+      variants.push_back(v);
+    }
+  if (variants.empty())
+    variants = {{1.}, {0.8165}, {0.7506}};
   if (!valid)
     {
       std::cerr << "usage: sph_smoothing_length_3d [output.csv] [still_water|forced_sway] "
-                   "[dx (m) >= 0, 0: the case's default] [settle time (s) > 0] [coefh > 0 ...]\n";
+                   "[dx (m) >= 0, 0: the case's default] [settle time (s) > 0] "
+                   "[coefh > 0[:DBC|mDBC[:alpha >= 0]] ...]\n";
       return 1;
     }
   const bool still = which == "still_water";
@@ -161,14 +200,16 @@ int main(int argc, char **argv)
                                   "error", "n_particles", "n_fluid_particles", "n_steps",
                                   "simulated_time_s", "wall_time_s", "particle_steps_per_s",
                                   "neighbours_per_particle", "interactions_per_fluid_particle",
-                                  "load_at_start"});
-  for (const double coefh : coefhs)
+                                  "load_at_start", "mdbc", "alpha"});
+  for (const Variant &v : variants)
     {
       const double load_now = load_average();
+      const double coefh    = v.coefh;
+      const bool   mdbc     = v.wall == WallBoundary::mdbc;
       Measured     m;
       try
         {
-          m = still ? still_water(dx, coefh, settle) : forced_sway(dx, coefh);
+          m = still ? still_water(dx, v, settle) : forced_sway(dx, v);
         }
       catch (const std::exception &e)
         {
@@ -179,9 +220,11 @@ int main(int argc, char **argv)
       const double   rate     = m.n_particles * double(m.n_steps) / m.wall;
       csv.add_row({coefh, m.h_over_dx, double(m.wall_layers), still ? 0. : 1., dx, m.error,
                    double(m.n_particles), double(m.n_fluid), double(m.n_steps), m.simulated,
-                   m.wall, rate, m.neighbours, m.neighbours_fluid, load_now});
+                   m.wall, rate, m.neighbours, m.neighbours_fluid, load_now, mdbc ? 1. : 0.,
+                   v.alpha});
       csv.flush();
-      std::cout << which << " coefh " << coefh << " (h/dx " << m.h_over_dx << ", "
+      std::cout << which << " coefh " << coefh << (mdbc ? ", mDBC" : ", DBC") << ", alpha "
+                << v.alpha << " (h/dx " << m.h_over_dx << ", "
                 << m.wall_layers << " wall layers): error " << m.error << ", " << m.n_particles
                 << " particles (" << m.n_fluid << " fluid), " << m.n_steps << " steps to "
                 << m.simulated << " s in " << m.wall << " s, " << rate / 1e6

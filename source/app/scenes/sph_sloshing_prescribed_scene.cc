@@ -73,8 +73,8 @@ namespace seiche::app
         sph_scene::declare_probe_lists(prm);
         prm.leave_subsection();
         prm.declare_entry("End time", "6.6", Double(), "Simulated time (s).");
-        // The accurate set in 2-D; in 3-D it is not validated beyond still water and costs
-        // more neighbours (h/Δx = 2.08 at the same coefficient), so DBC stays.
+        // The accurate set in 2-D; in 3-D its walls cost 4.4× DBC's time at the same h
+        // (benchmarks/sph/README.md, "The defaults"), so DBC stays.
         sph_scene::declare_fluid_parameters(prm, dim == 2 ? sph::FluidParameters() :
                                                             sph::FluidParameters::dbc_set());
         sph_scene::declare_output_parameters(prm);
