@@ -331,6 +331,12 @@ namespace seiche::sph
         approach_speed.resize(n);
         approaching.resize(n);
         approach_body.resize(n);
+        fluid_index.resize(n);
+        fluid_volume.resize(n);
+        wall_index.resize(n);
+        fluid_before.resize(n + 1);
+        if (kind_counts.size() < team)
+          kind_counts.resize(team);
       }
     rho0.resize(n);
     m0.resize(n);
@@ -494,6 +500,7 @@ namespace seiche::sph
   {
     if (prm.wall_boundary != WallBoundary::mdbc)
       return;
+    kind_lists(body, mass, r);
     if (prm.kernel == KernelType::wendland)
       mdbc_wall_densities_with(WendlandKernel<dim>(h), x, r, mass, body, slot, states, accelerations);
     else
@@ -509,6 +516,42 @@ namespace seiche::sph
     for (const auto &b : bodies)
       a.push_back(b.acceleration_at(time));
     return a;
+  }
+
+  // A stable partition by kind, in parallel: thread t of T counts the fluid of the t-th of T
+  // contiguous index ranges, then places its range's particles after the fluid of the
+  // ranges before it (as a serial pass would).
+  template <int dim>
+  void WeaklyCompressibleSPH<dim>::kind_lists(const std::vector<std::int32_t> &body,
+                                              const std::vector<float>        &mass,
+                                              const std::vector<double>       &r)
+  {
+    const std::size_t  n         = body.size();
+    const unsigned int thread    = unsigned(omp_get_thread_num());
+    const unsigned int n_threads = unsigned(omp_get_num_threads());
+    const std::size_t  first = n * thread / n_threads, last = n * (thread + 1) / n_threads;
+    std::size_t        count = 0;
+    for (std::size_t i = first; i < last; ++i)
+      count += body[i] < 0;
+    kind_counts[thread] = count;
+#pragma omp barrier
+    std::size_t fluid = 0;
+    for (unsigned int p = 0; p < thread; ++p)
+      fluid += kind_counts[p];
+    for (std::size_t i = first; i < last; ++i)
+      {
+        fluid_before[i] = std::uint32_t(fluid);
+        if (body[i] < 0)
+          {
+            fluid_volume[fluid]  = double(mass[i]) / r[i];
+            fluid_index[fluid++] = std::uint32_t(i);
+          }
+        else
+          wall_index[i - fluid_before[i]] = std::uint32_t(i);
+      }
+    if (thread + 1 == n_threads)
+      fluid_before[n] = std::uint32_t(fluid);
+#pragma omp barrier
   }
 
   // Every wall particle's sums run over its ghost's neighbour block in cell order, on any
@@ -541,10 +584,9 @@ namespace seiche::sph
         Vector b = Vector::Zero();
         cells.for_each_neighbour_range(
           cells.cell_containing(g.data()), [&](const std::uint32_t first, const std::uint32_t last) {
-            for (std::uint32_t j = first; j < last; ++j)
+            for (std::uint32_t f = fluid_before[first]; f < fluid_before[last]; ++f)
               {
-                if (body[j] >= 0)
-                  continue;
+                const std::uint32_t j = fluid_index[f];
                 Point d; // x_j − x_g
                 for (int k = 0; k < dim; ++k)
                   d[k] = x[k][j] - g[k];
@@ -558,7 +600,7 @@ namespace seiche::sph
                 test.template tail<dim>() = -kernel.gradient_factor(q) * d;
                 row[0]                    = 1.;
                 row.template tail<dim>()  = d;
-                a.noalias() += (double(mass[j]) / r[j]) * test * row.transpose();
+                a.noalias() += fluid_volume[f] * test * row.transpose();
                 b += double(mass[j]) * test;
               }
           });
@@ -628,10 +670,9 @@ namespace seiche::sph
         std::int32_t  body       = -1;
         cells.for_each_range_near(
           xi.data(), 1.5 * dx, [&](const std::uint32_t first, const std::uint32_t last) {
-            for (std::uint32_t j = first; j < last; ++j)
+            for (std::uint32_t w = first - fluid_before[first]; w < last - fluid_before[last]; ++w)
               {
-                if (body_of[j] < 0)
-                  continue;
+                const std::uint32_t j = wall_index[w];
                 Point xj, vj;
                 for (int k = 0; k < dim; ++k)
                   {
@@ -1103,7 +1144,7 @@ namespace seiche::sph
       bodies[b].record_wrench(w[b], dt);
   }
 
-  // One step in one parallel region with eight barriers (ten with mDBC), when no guard
+  // One step in one parallel region with eight barriers (twelve with mDBC), when no guard
   // fires (else the step ends with the serial exclusion, the sort and the evaluation):
   //   predictor, walls at t + dt/2 (mDBC walls keep their densities) (static)      | barrier
   //   mirrors                                                        (static)      | barrier
@@ -1112,6 +1153,7 @@ namespace seiche::sph
   //   per chunk: wrench, corrector, walls at t + dt, guards, binning (own range)   | barrier
   //   prefix sums of the cell counts, occupied cells                               | 2 barriers
   //   sorted copies                                                  (own range)   | barrier
+  //   mDBC only: fluid and wall index lists                          (own range)   | 2 barriers
   //   mDBC only: wall densities from the ghost nodes                 (static)      | barrier
   //   mirrors                                                        (static)      | barrier
   //   rates at t + dt                                                (guided)      | end
@@ -1182,8 +1224,9 @@ namespace seiche::sph
             {
               // mDBC walls keep through the half step the pressure their ghosts gave at t: the
               // correction is made once per step, for the predictor's rates, as DualSPHysics
-              // does unless told otherwise (its MdbcCorrector, off by default); it costs as
-              // much as the pair loop (benchmarks/sph/README.md, "mDBC once per step").
+              // does unless told otherwise (its MdbcCorrector, off by default); it costs two
+              // thirds of the pair loop in 2-D (benchmarks/sph/README.md, "mDBC once per step"
+              // and "mDBC: fluid and wall lists").
               rho[i] = prm.wall_boundary == WallBoundary::mdbc ? rho0[i] : std::max(r, rho_wall_min);
               if (moved_half[body_of[i]])
                 place_wall_particle(i, half);

@@ -206,6 +206,10 @@ namespace seiche::sph
                                   const std::vector<std::int32_t>    &slot,
                                   const std::vector<RigidBodyState>        &states,
                                   const std::vector<RigidBodyAcceleration> &accelerations);
+    /// fluid_index, wall_index, fluid_before and fluid_volume of the sorted particles whose
+    /// bodies, masses and densities are `body`, `mass` and `r` (in a region; two barriers).
+    void kind_lists(const std::vector<std::int32_t> &body, const std::vector<float> &mass,
+                    const std::vector<double> &r);
     /// The bodies' accelerations at `time` (world axes).
     std::vector<RigidBodyAcceleration> body_accelerations(double time) const;
     /// mDBC's penetration control: per fluid particle approaching a first wall layer, the
@@ -271,6 +275,18 @@ namespace seiche::sph
     std::vector<double>                  approach_speed;
     std::vector<char>                    approaching;
     std::vector<std::int32_t>            approach_body;
+
+    // mDBC only, rebuilt after each sort (kind_lists): the sorted indices of the fluid and of
+    // the wall particles, each list in sorted order, and per sorted index i the number of
+    // fluid particles before it. An index range [a, b) of the cells then holds the fluid
+    // particles fluid_index[fluid_before[a], fluid_before[b]) and the wall particles
+    // wall_index[a − fluid_before[a], b − fluid_before[b]), so that the ghost sums scan only
+    // fluid and the penetration control only walls. fluid_volume: m/ρ of fluid_index's
+    // particles, so that the ghost sums divide once per fluid particle, not once per pair.
+    // kind_counts: per thread, its range's fluid.
+    std::vector<std::uint32_t> fluid_index, wall_index, fluid_before;
+    std::vector<double>        fluid_volume;
+    std::vector<std::size_t>   kind_counts;
 
     // Per particle, the shifting displacement of the current step (fluid; with shifting only).
     std::array<std::vector<double>, dim> shift;
