@@ -1,8 +1,8 @@
 // The accuracy cost of fewer neighbours in 3-D: the smoothing length h = coefh √3 Δx
 // (FluidParameters::smoothing_length_coefficient) against two analytic references, in the
 // whole reference tank (0.874 × 0.07 × 0.535 m inner, 75 % fill d = 0.40125 m, c0 = 10 √(g d),
-// the DBC set FluidParameters::dbc_set() otherwise: Wendland, CFL 0.2, Fourtakas δ 0.1, α 0.01, DBC walls of
-// ⌈2h/Δx⌉ layers):
+// the DBC set FluidParameters::dbc_set() otherwise: Wendland, CFL 0.2, Fourtakas δ 0.1,
+// α 0.01, DBC walls of ⌈2h/Δx⌉ layers):
 //  - still water from the hydrostatic start: the pressure 50 mm above the bottom, the mean of
 //    point probes along x (|x| ≤ 40 mm, one per Δx, y = 0) over the samples every 10 ms from
 //    the settle time to 50 ms after it, against ρ0 g (d − z) (doc/validation.md §2);

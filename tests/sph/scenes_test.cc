@@ -25,21 +25,25 @@ namespace
     std::string output;
   };
 
+  /// The `seiche` binary run with `arguments`, its output (stdout and stderr) kept in `log`.
+  Result run_binary(const std::string &arguments, const fs::path &log)
+  {
+    const std::string command = std::string(std::getenv("SEICHE_BINARY")) + " " + arguments +
+                                " > " + log.string() + " 2>&1";
+    const int         status  = std::system(command.c_str());
+    std::ifstream     in(log);
+    std::stringstream text;
+    text << in.rdbuf();
+    return {status, text.str()};
+  }
+
   Result run_seiche(const std::string &prm_text, const fs::path &dir)
   {
-    const char *binary = std::getenv("SEICHE_BINARY");
     fs::remove_all(dir);
     fs::create_directories(dir.parent_path());
     const fs::path prm = dir.string() + ".prm";
     std::ofstream(prm) << prm_text;
-    const fs::path log = dir.string() + ".log";
-    const std::string command = std::string(binary) + " " + prm.string() + " --output " +
-                                dir.string() + " > " + log.string() + " 2>&1";
-    const int     status = std::system(command.c_str());
-    std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    return {status, text.str()};
+    return run_binary(prm.string() + " --output " + dir.string(), dir.string() + ".log");
   }
 
   std::string first_line(const fs::path &file)
@@ -298,13 +302,9 @@ TEST_F(SphScenes, FluidScenesDeclareTheirWallSets)
     const fs::path log = fs::path("sph_scene_runs") /
                          ("print_parameters_" +
                           std::regex_replace(scene, std::regex("[^a-z0-9]+"), "_") + ".log");
-    const std::string command = std::string(std::getenv("SEICHE_BINARY")) +
-                                " --print-parameters '" + scene + "' > " + log.string() + " 2>&1";
-    EXPECT_EQ(std::system(command.c_str()), 0) << scene;
-    std::ifstream     in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
+    const Result r = run_binary("--print-parameters '" + scene + "'", log);
+    EXPECT_EQ(r.status, 0) << scene;
+    return r.output;
   };
   const auto declared = [](const std::string &text, const std::string &entry) {
     std::smatch m;

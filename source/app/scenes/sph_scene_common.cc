@@ -37,17 +37,12 @@ namespace seiche::app::sph_scene
   void declare_fluid_parameters(dealii::ParameterHandler &prm,
                                 const sph::FluidParameters &defaults)
   {
-    const bool dbc      = defaults.wall_boundary == sph::WallBoundary::dbc;
-    const auto shortest = [](const double x) {
-      std::ostringstream s;
-      s << x;
-      return s.str();
-    };
+    const bool dbc = defaults.wall_boundary == sph::WallBoundary::dbc;
     prm.enter_subsection("Fluid");
     prm.declare_entry("Particle spacing", "0.004", Double(),
                       "Initial particle spacing dx (m): the resolution.");
     prm.declare_entry("Smoothing length coefficient",
-                      shortest(defaults.smoothing_length_coefficient), Double(),
+                      io::format_number(defaults.smoothing_length_coefficient, 6), Double(),
                       "h = coefficient * sqrt(dim) * dx (DualSPHysics coefh).");
     prm.declare_entry("Kernel", "wendland", Selection("wendland|cubic spline"),
                       "Wendland quintic C2 (the paper's) or the cubic spline.");
@@ -73,7 +68,7 @@ namespace seiche::app::sph_scene
                       "(free-sloshing period within 1 %). The coupled and 3-D scenes default "
                       "to DBC, 1.0 and 0.01 (benchmarks/sph/README.md, The defaults).");
     prm.declare_entry("Delta", "0.1", Double(), "delta of the density diffusion term.");
-    prm.declare_entry("Artificial viscosity", shortest(defaults.alpha), Double(),
+    prm.declare_entry("Artificial viscosity", io::format_number(defaults.alpha, 6), Double(),
                       "Monaghan's alpha.");
     prm.declare_entry("CFL", "0.2", Double(),
                       "dt = CFL * min(sqrt(h/|a|max), h/(c_max + h nu_max)).");
